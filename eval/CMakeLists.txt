@@ -1,0 +1,1 @@
+# eval/ targets are added as the issues that need them land.

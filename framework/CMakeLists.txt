@@ -1,0 +1,23 @@
+# framework/: the core every other folder builds on. It includes none of them.
+configure_file(util/library_versions.h.in ${CMAKE_BINARY_DIR}/generated/framework/util/library_versions.h @ONLY)
+
+add_library(stenomap_util STATIC
+  util/atomic_file.cpp util/progress.cpp util/provenance.cpp util/results.cpp
+  ${CMAKE_BINARY_DIR}/generated/code_version.cpp)
+add_dependencies(stenomap_util stenomap_version_file)
+target_include_directories(stenomap_util PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(stenomap_util PUBLIC fmt::fmt nlohmann_json::nlohmann_json TBB::tbb
+  PRIVATE Eigen3::Eigen yaml-cpp stenomap_opencv)
+
+add_library(stenomap_volume STATIC volume/volume.cpp)
+target_link_libraries(stenomap_volume PUBLIC stenomap_util)
+
+add_library(stenomap_registry STATIC registry/parameter.cpp registry/registry.cpp)
+target_link_libraries(stenomap_registry PUBLIC stenomap_util)
+
+add_library(stenomap_config STATIC config/experiment.cpp)
+target_link_libraries(stenomap_config PUBLIC stenomap_registry PRIVATE yaml-cpp)
+
+# The only ITK-heavy target of the core; keep ITK includes in few files.
+add_library(stenomap_io STATIC io/image_io.cpp)
+target_link_libraries(stenomap_io PUBLIC stenomap_volume ${ITK_LIBRARIES})

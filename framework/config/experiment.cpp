@@ -1,0 +1,295 @@
+#include "framework/config/experiment.h"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "framework/registry/registry.h"
+#include "framework/util/error.h"
+
+namespace stenomap {
+
+namespace {
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& msg) const {
+    const YAML::Mark m = at.Mark();
+    if (m.is_null()) throw usage_error(file_, msg);
+    throw usage_error(fmt::format("{}:{}:{}", file_, m.line + 1, m.column + 1), msg);
+  }
+
+  // Checks that `node` is a map whose keys are all in `allowed`.
+  void keys(const YAML::Node& node, const std::string& where, const std::vector<std::string>& allowed) const {
+    if (!node.IsMap()) fail(node, fmt::format("{} must be a map", where));
+    for (const auto& kv : node) {
+      std::string k = kv.first.as<std::string>();
+      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
+        std::string hint = closest_name(k, allowed);
+        fail(kv.first, fmt::format("unknown key '{}' in {}{}", k, where,
+                                   hint.empty() ? fmt::format(" (expected one of {})", fmt::join(allowed, ", "))
+                                                : fmt::format(" (did you mean '{}'?)", hint)));
+      }
+    }
+  }
+
+  std::string scalar(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, fmt::format("'{}' must be a single value", key));
+    return n.Scalar();
+  }
+
+  int64_t integer(const YAML::Node& n, const std::string& key) const {
+    std::string s = scalar(n, key);
+    try {
+      size_t used = 0;
+      long long v = std::stoll(s, &used);
+      if (used != s.size()) throw std::invalid_argument(s);
+      return v;
+    } catch (const std::exception&) {
+      fail(n, fmt::format("'{}' must be an integer, got '{}'", key, s));
+    }
+  }
+
+  bool boolean(const YAML::Node& n, const std::string& key) const {
+    std::string s = scalar(n, key);
+    if (s == "true" || s == "yes" || s == "on") return true;
+    if (s == "false" || s == "no" || s == "off") return false;
+    fail(n, fmt::format("'{}' must be true or false, got '{}'", key, s));
+  }
+
+  // A parameter value from YAML, typed and checked by the plugin's declaration.
+  ParamValue param(const ParamSpec& spec, const YAML::Node& n) const {
+    try {
+      if (n.IsSequence()) {
+        if (spec.type != ParamType::FloatList) fail(n, fmt::format("'{}' must be a {}, not a list", spec.name, to_string(spec.type)));
+        std::string joined;
+        for (size_t i = 0; i < n.size(); ++i) joined += (i ? "," : "") + scalar(n[i], spec.name);
+        return parse_param(spec, joined);
+      }
+      if (spec.type == ParamType::String || spec.type == ParamType::Choice) return parse_param(spec, scalar(n, spec.name));
+      return parse_param(spec, scalar(n, spec.name));
+    } catch (const ParamProblem& p) {
+      fail(n, fmt::format("{}: {}", p.key, p.message));
+    }
+  }
+
+  PluginUse plugin_use(const YAML::Node& node, const std::string& where, const std::string& plugin_key, PluginKind kind) const {
+    keys(node, where, {plugin_key, "params"});
+    if (!node[plugin_key]) fail(node, fmt::format("{} needs '{}'", where, plugin_key));
+    std::string name = scalar(node[plugin_key], plugin_key);
+    const PluginInfo* info = Registry::instance().find(kind, name);
+    if (!info) {
+      std::string hint = closest_name(name, Registry::instance().names(kind));
+      fail(node[plugin_key], fmt::format("unknown {} plugin '{}'{}", to_string(kind), name,
+                                         hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint)));
+    }
+    PluginUse use{name, ParamSet(info->params)};
+    if (const YAML::Node params = node["params"]) {
+      std::vector<std::string> names;
+      for (const auto& s : info->params) names.push_back(s.name);
+      keys(params, fmt::format("the parameters of {}", name), names);
+      for (const auto& kv : params) {
+        std::string k = kv.first.as<std::string>();
+        const ParamSpec& spec = *std::find_if(info->params.begin(), info->params.end(), [&](auto& s) { return s.name == k; });
+        use.params.set(k, param(spec, kv.second));
+      }
+    }
+    return use;
+  }
+
+ private:
+  std::string file_;
+};
+
+std::vector<std::string> string_list(const Reader& r, const YAML::Node& n, const std::string& key) {
+  std::vector<std::string> out;
+  if (!n.IsSequence()) r.fail(n, fmt::format("'{}' must be a list", key));
+  for (const auto& x : n) out.push_back(r.scalar(x, key));
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json Experiment::resolved() const {
+  nlohmann::json j;
+  j["name"] = name;
+  if (!description.empty()) j["description"] = description;
+  j["seed"] = seed;
+  for (const auto& d : datasets) {
+    nlohmann::json e;
+    e[d.source] = d.name;
+    if (!d.truth.empty()) e["truth"] = d.truth;
+    if (!d.segments.empty()) e["segments"] = d.segments;
+    if (!d.grades.empty()) e["grades"] = d.grades;
+    j["datasets"].push_back(e);
+  }
+  j["pipeline"] = {{"measure", pipeline.plugin}, {"params", pipeline.params.to_json()}};
+  if (has_scoring) j["scoring"] = {{"scorer", scoring.plugin}, {"params", scoring.params.to_json()}};
+  j["sweep"]["mode"] = sweep_mode;
+  j["sweep"]["axes"] = nlohmann::json::array();
+  for (const auto& a : axes) {
+    nlohmann::json vals = nlohmann::json::array();
+    for (const auto& v : a.values) vals.push_back(param_to_json(v));
+    j["sweep"]["axes"].push_back({{"param", a.target == "scoring" ? "scoring." + a.param : a.param}, {"values", vals}});
+  }
+  j["outputs"] = {{"table", {{"column", outputs.table_column}, {"rows", outputs.table_rows}}},
+                  {"save_maps", outputs.save_maps},
+                  {"report", outputs.report}};
+  return j;
+}
+
+Experiment parse_experiment(const std::string& text, const std::string& file) {
+  Reader r(file);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw usage_error(fmt::format("{}:{}:{}", file, e.mark.line + 1, e.mark.column + 1), "YAML syntax error: " + e.msg);
+  }
+  if (!root || root.IsNull()) throw usage_error(file, "empty experiment file, expected a map with datasets and pipeline");
+  r.keys(root, "the experiment", {"name", "description", "seed", "datasets", "pipeline", "sweep", "scoring", "outputs"});
+
+  Experiment ex;
+  ex.path = file;
+  ex.name = root["name"] ? r.scalar(root["name"], "name") : std::filesystem::path(file).stem().string();
+  if (root["description"]) ex.description = r.scalar(root["description"], "description");
+  if (root["seed"]) ex.seed = r.integer(root["seed"], "seed");
+
+  if (!root["datasets"]) r.fail(root, "missing 'datasets' (a list of suites, phantoms or images)");
+  const YAML::Node ds = root["datasets"];
+  if (!ds.IsSequence() || ds.size() == 0) r.fail(ds, "'datasets' must be a non-empty list");
+  for (const auto& item : ds) {
+    DatasetSpec d;
+    if (item.IsScalar()) {
+      d.source = "suite";
+      d.name = item.Scalar();
+    } else {
+      r.keys(item, "a dataset", {"suite", "phantom", "image", "truth", "segments", "grades"});
+      int sources = !!item["suite"] + !!item["phantom"] + !!item["image"];
+      if (sources != 1) r.fail(item, "a dataset names exactly one of suite, phantom or image");
+      d.source = item["suite"] ? "suite" : item["phantom"] ? "phantom" : "image";
+      d.name = r.scalar(item[d.source], d.source);
+      if (d.source != "image" && (item["truth"] || item["segments"] || item["grades"]))
+        r.fail(item, "truth, segments and grades belong to an 'image' dataset (phantoms bring their own)");
+      if (item["truth"]) d.truth = r.scalar(item["truth"], "truth");
+      if (item["segments"]) d.segments = r.scalar(item["segments"], "segments");
+      if (item["grades"]) d.grades = r.scalar(item["grades"], "grades");
+    }
+    if (d.source != "image" && !Registry::instance().find(PluginKind::Phantom, d.name)) {
+      std::string hint = closest_name(d.name, Registry::instance().names(PluginKind::Phantom));
+      r.fail(item.IsScalar() ? item : item[d.source],
+             fmt::format("unknown phantom or suite '{}'{}", d.name, hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint)));
+    }
+    ex.datasets.push_back(d);
+  }
+
+  if (!root["pipeline"]) r.fail(root, "missing 'pipeline' (measure and params)");
+  ex.pipeline = r.plugin_use(root["pipeline"], "pipeline", "measure", PluginKind::Measure);
+  if (root["scoring"]) {
+    ex.has_scoring = true;
+    ex.scoring = r.plugin_use(root["scoring"], "scoring", "scorer", PluginKind::Scorer);
+  }
+
+  if (const YAML::Node sw = root["sweep"]) {
+    r.keys(sw, "sweep", {"mode", "axes"});
+    if (sw["mode"]) {
+      ex.sweep_mode = r.scalar(sw["mode"], "mode");
+      if (ex.sweep_mode != "grid" && ex.sweep_mode != "zip") r.fail(sw["mode"], fmt::format("sweep mode '{}' is not grid or zip", ex.sweep_mode));
+    }
+    if (sw["axes"]) {
+      if (!sw["axes"].IsSequence()) r.fail(sw["axes"], "'axes' must be a list");
+      for (const auto& ax : sw["axes"]) {
+        r.keys(ax, "a sweep axis", {"param", "values", "from", "to", "step"});
+        if (!ax["param"]) r.fail(ax, "a sweep axis needs 'param'");
+        SweepAxis a;
+        std::string p = r.scalar(ax["param"], "param");
+        a.target = "pipeline";
+        if (p.rfind("scoring.", 0) == 0) {
+          if (!ex.has_scoring) r.fail(ax["param"], "sweeps a scoring parameter but there is no 'scoring' section");
+          a.target = "scoring";
+          p = p.substr(8);
+        } else if (p.rfind("pipeline.", 0) == 0) {
+          p = p.substr(9);
+        }
+        a.param = p;
+        const PluginUse& use = a.target == "scoring" ? ex.scoring : ex.pipeline;
+        const auto& schema = use.params.schema();
+        auto it = std::find_if(schema.begin(), schema.end(), [&](auto& s) { return s.name == p; });
+        if (it == schema.end()) {
+          std::vector<std::string> names;
+          for (const auto& s : schema) names.push_back(s.name);
+          std::string hint = closest_name(p, names);
+          r.fail(ax["param"], fmt::format("{} has no parameter '{}'{}", use.plugin, p, hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint)));
+        }
+        if (ax["values"]) {
+          if (ax["from"] || ax["to"] || ax["step"]) r.fail(ax, "give either values or from/to/step, not both");
+          if (!ax["values"].IsSequence() || ax["values"].size() == 0) r.fail(ax["values"], "'values' must be a non-empty list");
+          for (const auto& v : ax["values"]) a.values.push_back(r.param(*it, v));
+        } else {
+          if (!ax["from"] || !ax["to"] || !ax["step"]) r.fail(ax, "a sweep axis needs 'values' or all of from, to, step");
+          auto num = [&](const char* k) {
+            try {
+              return std::stod(r.scalar(ax[k], k));
+            } catch (const std::exception&) {
+              r.fail(ax[k], fmt::format("'{}' must be a number", k));
+            }
+          };
+          double from = num("from"), to = num("to"), step = num("step");
+          if (step <= 0 || to < from) r.fail(ax["step"], "need step > 0 and to >= from");
+          long count = std::lround(std::floor((to - from) / step + 1e-9)) + 1;
+          if (count > 10000) r.fail(ax["step"], "the range gives more than 10000 values");
+          for (long i = 0; i < count; ++i) {
+            double v = from + static_cast<double>(i) * step;
+            try {
+              a.values.push_back(parse_param(*it, fmt::format("{:.12g}", v)));
+            } catch (const ParamProblem& pr) {
+              r.fail(ax, fmt::format("{}: {}", pr.key, pr.message));
+            }
+          }
+        }
+        ex.axes.push_back(std::move(a));
+      }
+    }
+    if (ex.sweep_mode == "zip")
+      for (const auto& a : ex.axes)
+        if (a.values.size() != ex.axes.front().values.size())
+          r.fail(sw["axes"], "zip sweep axes must all have the same number of values");
+  }
+
+  if (const YAML::Node out = root["outputs"]) {
+    r.keys(out, "outputs", {"table", "save_maps", "report"});
+    if (const YAML::Node t = out["table"]) {
+      r.keys(t, "outputs.table", {"column", "rows"});
+      if (t["column"]) {
+        ex.outputs.table_column = r.scalar(t["column"], "column");
+        bool swept = std::any_of(ex.axes.begin(), ex.axes.end(), [&](auto& a) {
+          return a.param == ex.outputs.table_column || "scoring." + a.param == ex.outputs.table_column;
+        });
+        if (!swept && ex.outputs.table_column != "dataset")
+          r.fail(t["column"], fmt::format("table column '{}' is neither a swept parameter nor 'dataset'", ex.outputs.table_column));
+      }
+      if (t["rows"]) ex.outputs.table_rows = string_list(r, t["rows"], "rows");
+    }
+    if (out["save_maps"]) ex.outputs.save_maps = r.boolean(out["save_maps"], "save_maps");
+    if (out["report"]) ex.outputs.report = r.boolean(out["report"], "report");
+  }
+  return ex;
+}
+
+Experiment load_experiment(const std::string& path) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(path)) throw usage_error(path, "no such file");
+  if (fs::is_directory(path)) throw usage_error(path, "is a directory, expected an experiment .yaml file");
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_experiment(ss.str(), path);
+}
+
+}  // namespace stenomap

@@ -1,0 +1,1 @@
+# methods/ targets are added as the issues that need them land.

@@ -1,0 +1,1 @@
+# phantoms/ targets are added as the issues that need them land.

@@ -1,0 +1,1 @@
+# reports/ targets are added as the issues that need them land.

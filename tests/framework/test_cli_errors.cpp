@@ -1,0 +1,107 @@
+// Bad input, table-driven: each case must give exactly one line
+//   stenomap: error: <what>: <why>
+// naming the file or key, the documented exit code, and no output file.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "framework/io/image_io.h"
+#include "tests/support.h"
+
+using namespace stenomap;
+
+namespace {
+
+struct BadInput {
+  const char* name;
+  std::string args;       // after `stenomap`
+  int exit_code;
+  std::string mentions;   // the error line must contain this
+};
+
+std::string mha_header(const std::string& dims, int ndims, const char* type = "MET_FLOAT") {
+  return "ObjectType = Image\nNDims = " + std::to_string(ndims) + "\nBinaryData = True\nBinaryDataByteOrderMSB = False\n" +
+         "DimSize = " + dims + "\nElementType = " + type + "\nElementDataFile = LOCAL\n";
+}
+
+}  // namespace
+
+TEST_CASE("every bad input gives one clear error line, a non-zero exit and no output file", "[cli][errors]") {
+  test::TempDir t;
+  const std::string d = t.path.string();
+  test::write_file(t / "empty.mha", "");
+  test::write_file(t / "truncated.mha", mha_header("10 10 10", 3) + std::string(100, '\0'));
+  test::write_file(t / "image.xyz", "not an image");
+  test::write_file(t / "flat.mha", mha_header("8 8", 2) + std::string(8 * 8 * 4, '\0'));
+  {
+    Geometry g;
+    g.size = {3, 3, 3};
+    Volume<float> v(g, 1.f);
+    v[4] = std::nanf("");
+    write_volume(v, t / "nan.mha");
+  }
+  std::filesystem::create_directory(t / "folder");
+  test::write_file(t / "syntax.yaml", "datasets: [a\n");
+  test::write_file(t / "unknown_key.yaml", "datasets: [a]\npipline: {}\n");
+  test::write_file(t / "wrong_type.yaml", "seed: many\n");
+  test::write_file(t / "empty.yaml", "");
+
+  const std::vector<BadInput> cases{
+      {"missing file", "info " + d + "/nope.mha", 1, d + "/nope.mha: no such file"},
+      {"directory given as a file", "info " + d + "/folder", 1, "is a directory without a DICOM series"},
+      {"empty file", "info " + d + "/empty.mha", 1, "empty.mha: empty file"},
+      {"truncated .mha", "convert " + d + "/truncated.mha " + d + "/out.mha", 1, "truncated.mha: truncated: the header promises 4000 bytes"},
+      {"unknown extension", "info " + d + "/image.xyz", 1, "unknown image extension '.xyz'"},
+      {"2-D image where 3-D is needed", "info " + d + "/flat.mha", 1, "expected a 3-D volume"},
+      {"NaN voxels into an integer type", "convert " + d + "/nan.mha " + d + "/out.mha --type int16", 1, "1 voxels are NaN"},
+      {"unknown output extension", "convert " + d + "/nan.mha " + d + "/out.png", 2, "cannot write '.png' files"},
+      {"YAML syntax error", "validate " + d + "/syntax.yaml", 2, "syntax.yaml:2:1: YAML syntax error"},
+      {"unknown key", "validate " + d + "/unknown_key.yaml", 2, "unknown_key.yaml:2:1: unknown key 'pipline'"},
+      {"wrong type", "validate " + d + "/wrong_type.yaml", 2, "wrong_type.yaml:1:7: 'seed' must be an integer"},
+      {"empty config", "validate " + d + "/empty.yaml", 2, "empty experiment file"},
+      {"missing config", "validate " + d + "/nope.yaml", 2, "nope.yaml: no such file"},
+      {"bad option value", "convert a.mha b.mha --type double", 2, "--type"},
+      {"unknown subcommand", "frobnicate", 2, "stenomap: error: command line"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.name << ": stenomap " << c.args);
+    auto r = test::run_cli(c.args);
+    INFO(r.output);
+    CHECK(r.exit_code == c.exit_code);
+    CHECK(r.output.rfind("stenomap: error: ", 0) == 0);
+    CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+    CHECK(r.output.find(c.mentions) != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(t / "out.mha"));
+  }
+}
+
+TEST_CASE("info reports geometry, pixel type, statistics and NaN count", "[cli]") {
+  test::TempDir t;
+  Geometry g;
+  g.size = {3, 3, 3};
+  g.spacing = {0.5, 0.5, 1.25};
+  Volume<float> v(g, 2.f);
+  v[4] = std::nanf("");
+  write_volume(v, t / "v.nrrd");
+  auto r = test::run_cli("info --json " + (t / "v.nrrd"));
+  REQUIRE(r.exit_code == 0);
+  auto j = nlohmann::json::parse(r.output);
+  CHECK(j["size"] == std::vector<int>{3, 3, 3});
+  CHECK(j["spacing"][2] == 1.25);
+  CHECK(j["nan_count"] == 1);
+  CHECK(j["mean"] == 2.0);
+  CHECK(j["pixel_type"] == "float");
+}
+
+TEST_CASE("every subcommand's help lists its options and an example", "[cli]") {
+  auto top = test::run_cli("--help");
+  CHECK(top.exit_code == 0);
+  for (const char* cmd : {"info", "convert", "list", "validate", "demo"}) {
+    INFO(cmd);
+    CHECK(top.output.find(cmd) != std::string::npos);
+    auto r = test::run_cli(std::string(cmd) + " --help");
+    CHECK(r.exit_code == 0);
+    CHECK(r.output.find("Example:") != std::string::npos);
+  }
+}
