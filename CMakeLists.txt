@@ -52,6 +52,8 @@ add_custom_target(stenomap_version_file
 
 include(cmake/plugins.cmake)
 
+# Each library folder appends its CLI-facing targets to the global property
+# STENOMAP_CLI_LIBS; the CLI (added last) links them all.
 add_subdirectory(framework)
 add_subdirectory(methods)
 add_subdirectory(phantoms)

@@ -21,3 +21,10 @@ target_link_libraries(stenomap_config PUBLIC stenomap_registry PRIVATE yaml-cpp)
 # The only ITK-heavy target of the core; keep ITK includes in few files.
 add_library(stenomap_io STATIC io/image_io.cpp)
 target_link_libraries(stenomap_io PUBLIC stenomap_volume ${ITK_LIBRARIES})
+
+set_property(GLOBAL APPEND PROPERTY STENOMAP_CLI_LIBS stenomap_io stenomap_config)
+
+# The renderer core (OpenGL/EGL and the CPU reference) lives in its own folder.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()

@@ -18,13 +18,10 @@ function(stenomap_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
 endfunction()
 
-stenomap_test(test_framework
-  SOURCES framework/test_volume.cpp framework/test_registry.cpp framework/test_config.cpp
-          framework/test_io.cpp framework/test_results.cpp framework/test_cli_errors.cpp
-  LIBS stenomap_io stenomap_config)
 
-foreach(dir methods phantoms eval reports)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+# Every tests/<folder>/.../CMakeLists.txt mirrors a source folder.
+file(GLOB_RECURSE test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+foreach(list ${test_lists})
+  get_filename_component(dir ${list} DIRECTORY)
+  add_subdirectory(${dir})
 endforeach()

@@ -1,5 +1,8 @@
-# The CLI: a thin layer over the libraries. Plugin libraries are OBJECT libraries
-# (see cmake/plugins.cmake) so their registrations are linked in.
-add_executable(stenomap
-  main.cpp cmd_info.cpp cmd_convert.cpp cmd_list.cpp cmd_validate.cpp cmd_demo.cpp)
-target_link_libraries(stenomap PRIVATE stenomap_io stenomap_config CLI11::CLI11 TBB::tbb)
+# The CLI: a thin layer over the libraries. Every cmd_*.cpp registers one subcommand
+# (see command.h); the libraries come from the STENOMAP_CLI_LIBS global property.
+# Plugin libraries are OBJECT libraries (cmake/plugins.cmake) so their registrations
+# are linked in.
+file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+add_executable(stenomap main.cpp ${command_sources})
+get_property(cli_libs GLOBAL PROPERTY STENOMAP_CLI_LIBS)
+target_link_libraries(stenomap PRIVATE ${cli_libs} CLI11::CLI11 TBB::tbb)

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "framework/cli/commands.h"
+#include "framework/cli/command.h"
 #include "framework/io/image_io.h"
 #include "framework/util/error.h"
 
@@ -55,5 +55,7 @@ Command convert_command(CLI::App& parent) {
             return 0;
           }};
 }
+
+STENOMAP_REGISTER_COMMAND(convert, 11, convert_command);
 
 }  // namespace stenomap::cli

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "framework/cli/commands.h"
+#include "framework/cli/command.h"
 #include "framework/io/image_io.h"
 #include "framework/util/atomic_file.h"
 
@@ -31,5 +31,7 @@ Command demo_command(CLI::App& parent) {
             return 0;
           }};
 }
+
+STENOMAP_REGISTER_COMMAND(demo, 90, demo_command);
 
 }  // namespace stenomap::cli

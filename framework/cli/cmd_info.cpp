@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "framework/cli/commands.h"
+#include "framework/cli/command.h"
 #include "framework/io/image_io.h"
 
 namespace stenomap::cli {
@@ -42,5 +42,7 @@ Command info_command(CLI::App& parent) {
             return 0;
           }};
 }
+
+STENOMAP_REGISTER_COMMAND(info, 10, info_command);
 
 }  // namespace stenomap::cli

@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "framework/cli/commands.h"
+#include "framework/cli/command.h"
 #include "framework/registry/registry.h"
 
 namespace stenomap::cli {
@@ -68,5 +68,7 @@ Command list_command(CLI::App& parent) {
             return 0;
           }};
 }
+
+STENOMAP_REGISTER_COMMAND(list, 12, list_command);
 
 }  // namespace stenomap::cli

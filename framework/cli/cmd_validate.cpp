@@ -1,7 +1,7 @@
 // stenomap validate <experiment.yaml>: check an experiment config without running it.
 #include <fmt/format.h>
 
-#include "framework/cli/commands.h"
+#include "framework/cli/command.h"
 #include "framework/config/experiment.h"
 
 namespace stenomap::cli {
@@ -27,5 +27,7 @@ Command validate_command(CLI::App& parent) {
             return 0;
           }};
 }
+
+STENOMAP_REGISTER_COMMAND(validate, 13, validate_command);
 
 }  // namespace stenomap::cli

@@ -1,6 +1,9 @@
 #pragma once
-// A CLI subcommand: each file adds one to the app and returns how to run it. The CLI is
-// a thin layer: parse options, call the libraries, print or write what they return.
+// A CLI subcommand. Each cmd_<name>.cpp defines one and registers it with
+//   STENOMAP_REGISTER_COMMAND(<name>, <order>, factory);
+// where the factory adds the subcommand to the app and returns how to run it. `order`
+// sorts `stenomap --help`. The CLI is a thin layer: parse options, call the
+// libraries, print or write what they return.
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
@@ -14,6 +17,24 @@ struct Command {
 };
 
 using CommandFactory = Command (*)(CLI::App& parent);
+
+struct CommandEntry {
+  int order;
+  CommandFactory factory;
+};
+
+inline std::vector<CommandEntry>& command_table() {
+  static std::vector<CommandEntry> table;
+  return table;
+}
+
+inline bool register_command(int order, CommandFactory f) {
+  command_table().push_back({order, f});
+  return true;
+}
+
+#define STENOMAP_REGISTER_COMMAND(name, order, factory) \
+  [[maybe_unused]] static const bool stenomap_command_##name = ::stenomap::cli::register_command(order, factory)
 
 // Every subcommand's --help ends with an example.
 inline void set_example(CLI::App* app, const std::string& example) { app->footer("Example:\n  " + example); }

@@ -5,10 +5,11 @@
 #include <oneapi/tbb/global_control.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <memory>
 #include <thread>
 
-#include "framework/cli/commands.h"
+#include "framework/cli/command.h"
 #include "framework/util/error.h"
 #include "framework/util/progress.h"
 #include "framework/util/provenance.h"
@@ -26,7 +27,9 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "No progress output");
 
   std::vector<cli::Command> commands;
-  for (auto factory : cli::kCommands) commands.push_back(factory(app));
+  auto table = cli::command_table();
+  std::stable_sort(table.begin(), table.end(), [](auto& a, auto& b) { return a.order < b.order; });
+  for (const auto& entry : table) commands.push_back(entry.factory(app));
 
   try {
     app.parse(argc, argv);
