@@ -1,1 +1,13 @@
-# eval/ targets are added as the issues that need them land.
+# eval/: scoring of maps against truth. Includes framework/ only: never methods/ (it
+# judges maps without knowing what made them) nor phantoms/ (it reads label volumes).
+add_library(stenomap_eval STATIC
+  connectivity.cpp run_labelling.cpp physical_ball.cpp detection.cpp region_truth.cpp region_score.cpp
+  grid_check.cpp segment_grades.cpp segment_score.cpp froc.cpp unit_map.cpp)
+target_include_directories(stenomap_eval PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(stenomap_eval PUBLIC stenomap_io stenomap_registry)
+
+# The scorer plugins (`regions`, `segments`); an OBJECT library so the registrations link.
+stenomap_plugin_library(stenomap_eval_plugins scorer_plugins.cpp)
+target_link_libraries(stenomap_eval_plugins PUBLIC stenomap_eval)
+
+set_property(GLOBAL APPEND PROPERTY STENOMAP_CLI_LIBS stenomap_eval_plugins stenomap_eval)

@@ -1,0 +1,16 @@
+#include "eval/connectivity.h"
+
+#include <fmt/format.h>
+
+#include "framework/util/error.h"
+
+namespace stenomap::eval {
+
+Connectivity connectivity_from_int(int64_t n, const char* key) {
+  if (n == 6) return Connectivity::Face;
+  if (n == 18) return Connectivity::Edge;
+  if (n == 26) return Connectivity::Vertex;
+  throw usage_error(key, fmt::format("expected 6, 18 or 26, got {}", n));
+}
+
+}  // namespace stenomap::eval
