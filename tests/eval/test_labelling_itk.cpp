@@ -13,6 +13,7 @@
 #include <random>
 
 #include "eval/detection.h"
+#include "eval/region_score.h"
 #include "tests/eval/hand_built.h"
 
 using namespace stenomap;
@@ -122,5 +123,24 @@ TEST_CASE("benchmark: region detection against ITK labelling", "[.benchmark]") {
       }
       std::cout << "\n";
     }
+    // Whole region scoring against 20 truth boxes, tolerance 1.5 mm: with the truth
+    // prepared once (as a threshold sweep does) and prepared on every call.
+    Volume<uint8_t> truth(g, 0);
+    for (int k = 0; k < 20; ++k)
+      test::fill_box<uint8_t>(truth, {10 + 7 * k, 20 + 5 * k, 10 + 5 * k}, {14 + 7 * k, 24 + 5 * k, 14 + 5 * k},
+                              static_cast<uint8_t>(k + 1));
+    const int reps = size[0] > 200 ? 3 : 20;
+    auto t0 = std::chrono::steady_clock::now();
+    RegionTruth prepared(truth, 1.5);
+    const double prepare = seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    int64_t fp = 0;
+    for (int i = 0; i < reps; ++i) fp = score_regions(detect_regions(map, {0.6, Connectivity::Vertex, 1}), prepared).e_fp;
+    const double scored = seconds_since(t0) / reps;
+    t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < reps; ++i) score_regions(map, truth, {{0.6, Connectivity::Vertex, 1}, 1.5, TruthRegionMode::Labels});
+    std::cout << g.describe() << " score_regions, 20 truth regions, tolerance 1.5 mm: truth prepared once " << prepare * 1e3
+              << " ms then " << scored * 1e3 << " ms per map (E_FP " << fp << "); prepared per call "
+              << seconds_since(t0) / reps * 1e3 << " ms\n";
   }
 }
