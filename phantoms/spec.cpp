@@ -1,0 +1,310 @@
+#include "phantoms/spec.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "framework/util/error.h"
+#include "phantoms/centreline.h"
+#include "phantoms/coronary_anatomy.h"
+#include "phantoms/seeds.h"
+#include "phantoms/yaml_reader.h"
+
+namespace stenomap::phantoms {
+
+namespace {
+
+const std::vector<std::string> kDatasetKeys{"name",     "template", "size",     "spacing", "origin",
+                                            "background_hu", "heart", "blobs", "tubes", "vessels",
+                                            "stenoses", "imaging",  "plaque"};
+const std::vector<std::string> kTubeKeys{"name", "parent", "parent_at", "centreline", "radius_mm", "lumen_hu", "segments"};
+const std::vector<std::string> kCentrelineKeys{"type", "from",    "to",    "points",       "start",        "axis",
+                                               "radius_mm", "pitch_mm", "turns", "amplitude_mm", "wavelength_mm"};
+const std::vector<std::string> kStenosisKeys{"vessel", "segment", "at", "obstruction", "length_mm",
+                                             "profile", "eccentricity", "angle_deg", "plaque"};
+
+class SpecParser {
+ public:
+  SpecParser(const YamlReader& r, uint64_t seed) : r_(r), seed_(seed) {}
+
+  Scene dataset(const YAML::Node& n) const {
+    r_.keys(n, "a dataset", kDatasetKeys);
+    r_.require(n, "name", "a dataset");
+    Scene s;
+    s.name = r_.text(n["name"], "name");
+    if (s.name.empty() || s.name.find_first_of("/\\ ") != std::string::npos)
+      r_.fail(n["name"], "'name' must be a non-empty file name without spaces or slashes");
+    grid(n, s);
+    if (n["background_hu"]) s.background_hu = r_.number(n["background_hu"], "background_hu", -1024, 3071);
+    if (n["heart"]) s.heart = heart(n["heart"]);
+    for (const auto& b : list(n, "blobs")) s.blobs.push_back(blob(b));
+    for (const auto& t : list(n, "tubes")) add_tube(t, false, s);
+    for (const auto& v : list(n, "vessels")) add_tube(v, true, s);
+    for (const auto& st : list(n, "stenoses")) s.stenoses.push_back(stenosis(st, s));
+    if (n["imaging"]) imaging(n["imaging"], s.imaging);
+    if (n["plaque"]) plaque(n["plaque"], s.plaque);
+    return s;
+  }
+
+ private:
+  std::vector<YAML::Node> list(const YAML::Node& n, const std::string& key) const {
+    std::vector<YAML::Node> out;
+    if (!n[key]) return out;
+    if (!n[key].IsSequence()) r_.fail(n[key], fmt::format("'{}' must be a list", key));
+    for (const auto& item : n[key]) out.push_back(item);
+    return out;
+  }
+
+  void grid(const YAML::Node& n, Scene& s) const {
+    std::array<double, 3> spacing{0.35, 0.35, 0.45};
+    if (n["spacing"]) {
+      const Vec3 v = r_.vec3(n["spacing"], "spacing");
+      for (int a = 0; a < 3; ++a) {
+        if (v[a] < 0.05 || v[a] > 10) r_.fail(n["spacing"], fmt::format("'spacing' must be in [0.05, 10] mm, got {:g}", v[a]));
+        spacing[a] = v[a];
+      }
+    }
+    if (n["template"]) {
+      const std::string name = r_.choice(n["template"], "template", coronary_view_names());
+      for (const char* key : {"size", "origin"})
+        if (n[key]) r_.fail(n[key], fmt::format("'{}' is fixed by the template '{}'; give only 'spacing'", key, name));
+      const std::string dataset = s.name;
+      s = coronary_scene(coronary_view_from_name(name), spacing, mix_seed(seed_, name_seed(dataset)));
+      s.name = dataset;
+      return;
+    }
+    r_.require(n, "size", "a dataset without a template");
+    const YAML::Node size = n["size"];
+    if (!size.IsSequence() || size.size() != 3) r_.fail(size, "'size' must be a list of three voxel counts [nx, ny, nz]");
+    for (int a = 0; a < 3; ++a) {
+      s.grid.size[a] = r_.integer(size[a], "size", 1, 2048);
+      s.grid.spacing[a] = spacing[a];
+    }
+    if (n["origin"]) {
+      const Vec3 o = r_.vec3(n["origin"], "origin");
+      s.grid.origin = {o.x(), o.y(), o.z()};
+    }
+  }
+
+  HeartShell heart(const YAML::Node& n) const {
+    r_.keys(n, "heart", {"centre", "radius_mm", "wall_mm", "myocardium_hu", "cavity_hu"});
+    HeartShell h;
+    if (n["centre"]) h.centre = r_.vec3(n["centre"], "centre");
+    if (n["radius_mm"]) h.radius_mm = r_.number(n["radius_mm"], "radius_mm", 1);
+    if (n["wall_mm"]) h.wall_mm = r_.number(n["wall_mm"], "wall_mm", 0.5, h.radius_mm);
+    if (n["myocardium_hu"]) h.myocardium_hu = r_.number(n["myocardium_hu"], "myocardium_hu", -1024, 3071);
+    if (n["cavity_hu"]) h.cavity_hu = r_.number(n["cavity_hu"], "cavity_hu", -1024, 3071);
+    return h;
+  }
+
+  Blob blob(const YAML::Node& n) const {
+    r_.keys(n, "a blob", {"name", "centre", "radius_mm", "hu"});
+    r_.require(n, "centre", "a blob");
+    r_.require(n, "radius_mm", "a blob");
+    Blob b;
+    if (n["name"]) b.name = r_.text(n["name"], "name");
+    b.centre = r_.vec3(n["centre"], "centre");
+    if (n["radius_mm"].IsScalar()) {
+      const double v = r_.number(n["radius_mm"], "radius_mm", 0.1);
+      b.radii = Vec3(v, v, v);
+    } else {
+      b.radii = r_.vec3(n["radius_mm"], "radius_mm");
+      if (b.radii.minCoeff() < 0.1) r_.fail(n["radius_mm"], "'radius_mm' must be at least 0.1 mm on every axis");
+    }
+    if (n["hu"]) b.hu = r_.number(n["hu"], "hu", -1024, 3071);
+    return b;
+  }
+
+  std::vector<Vec3> centreline(const YAML::Node& n, const std::optional<Vec3>& start, std::mt19937_64& rng) const {
+    r_.keys(n, "a centreline", kCentrelineKeys);
+    r_.require(n, "type", "a centreline");
+    const std::string type = r_.choice(n["type"], "type", {"straight", "tortuous", "spline", "helix"});
+    auto start_point = [&](const char* key) {
+      if (start && n[key]) r_.fail(n[key], fmt::format("'{}' is the parent's point for a branch; leave it out", key));
+      if (start) return *start;
+      r_.require(n, key, fmt::format("a {} centreline", type));
+      return r_.vec3(n[key], key);
+    };
+    std::vector<Vec3> curve;
+    if (type == "straight" || type == "tortuous") {
+      const Vec3 from = start_point("from");
+      r_.require(n, "to", fmt::format("a {} centreline", type));
+      curve = straight_line(from, r_.vec3(n["to"], "to"));
+    } else if (type == "spline") {
+      r_.require(n, "points", "a spline centreline");
+      const YAML::Node pts = n["points"];
+      if (!pts.IsSequence()) r_.fail(pts, "'points' must be a list of [x, y, z] points");
+      std::vector<Vec3> points;
+      if (start) points.push_back(*start);
+      for (const auto& p : pts) points.push_back(r_.vec3(p, "points"));
+      if (points.size() < 2) r_.fail(pts, "a spline needs at least two points");
+      curve = spline_through(points);
+    } else {
+      const Vec3 from = start_point("start");
+      for (const char* key : {"axis", "radius_mm", "pitch_mm", "turns"}) r_.require(n, key, "a helix centreline");
+      curve = helix(from, r_.vec3(n["axis"], "axis"), r_.number(n["radius_mm"], "radius_mm", 0.1),
+                    r_.number(n["pitch_mm"], "pitch_mm", 0), r_.number(n["turns"], "turns", 0.01, 100));
+    }
+    if (arc_length(curve) < 1) r_.fail(n, "the centreline must be at least 1 mm long");
+    const double amplitude = n["amplitude_mm"] ? r_.number(n["amplitude_mm"], "amplitude_mm", 0, 20) : type == "tortuous" ? 1.0 : 0.0;
+    const double wavelength = n["wavelength_mm"] ? r_.number(n["wavelength_mm"], "wavelength_mm", 1, 1000) : 15.0;
+    return make_tortuous(curve, amplitude, wavelength, rng);
+  }
+
+  void add_tube(const YAML::Node& n, bool of_interest, Scene& s) const {
+    const std::string where = of_interest ? "a vessel" : "a tube";
+    r_.keys(n, where, kTubeKeys);
+    r_.require(n, "name", where);
+    r_.require(n, "centreline", where);
+    Tube t;
+    t.name = r_.text(n["name"], "name");
+    t.of_interest = of_interest;
+    for (const auto& other : s.tubes)
+      if (other.name == t.name) r_.fail(n["name"], fmt::format("a vessel or tube named '{}' already exists", t.name));
+    std::optional<Vec3> start;
+    if (n["parent"]) {
+      const std::string parent = r_.text(n["parent"], "parent");
+      auto it = std::find_if(s.tubes.begin(), s.tubes.end(), [&](const Tube& o) { return o.name == parent; });
+      if (it == s.tubes.end()) r_.fail(n["parent"], fmt::format("unknown parent '{}' (parents are defined before their branches)", parent));
+      const double at = n["parent_at"] ? r_.number(n["parent_at"], "parent_at", 0, 1) : 1.0;
+      start = it->centreline[static_cast<size_t>(std::lround(at * (it->centreline.size() - 1)))];
+    } else if (n["parent_at"]) {
+      r_.fail(n["parent_at"], "'parent_at' needs 'parent'");
+    }
+    std::mt19937_64 rng(mix_seed(seed_, name_seed(s.name + "/" + t.name)));
+    t.centreline = centreline(n["centreline"], start, rng);
+    if (n["radius_mm"]) std::tie(t.radius_start, t.radius_end) = as_tuple(r_.pair(n["radius_mm"], "radius_mm", 0.1));
+    if (n["lumen_hu"]) std::tie(t.hu_start, t.hu_end) = as_tuple(r_.pair(n["lumen_hu"], "lumen_hu", -1024));
+    if (of_interest) {
+      t.segments = segments(n, t.name, static_cast<int>(std::count_if(s.tubes.begin(), s.tubes.end(), [](const Tube& o) { return o.of_interest; })) + 1);
+      check_inside(n["centreline"], s.grid, t);
+    }
+    s.tubes.push_back(std::move(t));
+  }
+
+  static std::tuple<double, double> as_tuple(const std::array<double, 2>& p) { return {p[0], p[1]}; }
+
+  // `segments: [{id, name, to}]`, consecutive from 0; default one segment.
+  std::vector<SegmentSpan> segments(const YAML::Node& n, const std::string& vessel, int default_id) const {
+    if (!n["segments"]) return {{default_id, vessel, 0, 1}};
+    const YAML::Node list = n["segments"];
+    if (!list.IsSequence() || list.size() == 0) r_.fail(list, "'segments' must be a non-empty list of {id, name, to}");
+    std::vector<SegmentSpan> out;
+    double from = 0;
+    for (size_t i = 0; i < list.size(); ++i) {
+      const YAML::Node seg = list[i];
+      r_.keys(seg, "a segment", {"id", "name", "to"});
+      r_.require(seg, "id", "a segment");
+      SegmentSpan span;
+      span.id = static_cast<int>(r_.integer(seg["id"], "id", 1, 65535));
+      span.name = seg["name"] ? r_.text(seg["name"], "name") : fmt::format("{} {}", vessel, span.id);
+      span.from = from;
+      span.to = i + 1 == list.size() ? 1.0 : (r_.require(seg, "to", "a segment before the last"), r_.number(seg["to"], "to", from, 1));
+      from = span.to;
+      out.push_back(span);
+    }
+    return out;
+  }
+
+  void check_inside(const YAML::Node& at, const Geometry& g, const Tube& t) const {
+    for (const Vec3& p : t.centreline) {
+      const auto i = g.to_index({p.x(), p.y(), p.z()});
+      for (int a = 0; a < 3; ++a)
+        if (i[a] < -0.5 || i[a] > g.size[a] - 0.5)
+          r_.fail(at, fmt::format("the centreline of vessel '{}' leaves the volume at ({:.2f}, {:.2f}, {:.2f}) mm "
+                                  "(voxel {:.1f}, {:.1f}, {:.1f} of a {}x{}x{} grid)",
+                                  t.name, p.x(), p.y(), p.z(), i[0], i[1], i[2], g.size[0], g.size[1], g.size[2]));
+    }
+  }
+
+  Stenosis stenosis(const YAML::Node& n, const Scene& s) const {
+    r_.keys(n, "a stenosis", kStenosisKeys);
+    for (const char* key : {"vessel", "obstruction"}) r_.require(n, key, "a stenosis");
+    Stenosis st;
+    st.vessel = r_.text(n["vessel"], "vessel");
+    auto it = std::find_if(s.tubes.begin(), s.tubes.end(), [&](const Tube& t) { return t.name == st.vessel && t.of_interest; });
+    if (it == s.tubes.end()) {
+      std::vector<std::string> names;
+      for (const auto& t : s.tubes)
+        if (t.of_interest) names.push_back(t.name);
+      r_.fail(n["vessel"], fmt::format("unknown vessel '{}' (vessels: {})", st.vessel, fmt::join(names, ", ")));
+    }
+    st.obstruction = r_.number(n["obstruction"], "obstruction", 0, 1);
+    if (n["at"]) st.at = r_.number(n["at"], "at", 0, 1);
+    if (n["segment"]) {
+      const int id = static_cast<int>(r_.integer(n["segment"], "segment", 1, 65535));
+      const auto at = segment_fraction(*it, id, st.at);
+      if (!at) r_.fail(n["segment"], fmt::format("vessel '{}' has no segment {} in view", st.vessel, id));
+      st.at = *at;
+    }
+    if (n["length_mm"]) st.length_mm = r_.number(n["length_mm"], "length_mm", 0.5, 100);
+    if (n["profile"]) st.profile = stenosis_profile_from_string(r_.choice(n["profile"], "profile", {"cosine", "gaussian", "flat"}));
+    if (n["eccentricity"]) st.eccentricity = r_.number(n["eccentricity"], "eccentricity", 0, 1);
+    if (n["angle_deg"]) st.angle_deg = r_.number(n["angle_deg"], "angle_deg", -360, 360);
+    if (n["plaque"]) st.plaque = plaque_type_from_string(r_.choice(n["plaque"], "plaque", {"noncalcified", "calcified", "mixed"}));
+    const double length = arc_length(it->centreline), centre = st.at * length;
+    if (centre - st.length_mm / 2 < -1e-6 || centre + st.length_mm / 2 > length + 1e-6)
+      r_.fail(n, fmt::format("a {:g} mm stenosis centred {:.1f} mm along vessel '{}' does not fit in its {:.1f} mm", st.length_mm,
+                             centre, st.vessel, length));
+    return st;
+  }
+
+  void imaging(const YAML::Node& n, Imaging& im) const {
+    r_.keys(n, "imaging", {"blur_mm", "noise_hu", "noise_correlation_mm", "supersample"});
+    if (n["blur_mm"]) im.blur_mm = r_.number(n["blur_mm"], "blur_mm", 0, 5);
+    if (n["noise_hu"]) im.noise_hu = r_.number(n["noise_hu"], "noise_hu", 0, 500);
+    if (n["noise_correlation_mm"]) im.noise_correlation_mm = r_.number(n["noise_correlation_mm"], "noise_correlation_mm", 0, 5);
+    if (n["supersample"]) im.supersample = static_cast<int>(r_.integer(n["supersample"], "supersample", 1, 8));
+  }
+
+  void plaque(const YAML::Node& n, PlaqueIntensities& p) const {
+    r_.keys(n, "plaque", {"noncalcified_hu", "calcium_hu"});
+    // §3.6.1: calcification is >= 130 HU; non-calcified plaque is below it.
+    if (n["noncalcified_hu"]) p.noncalcified_hu = r_.number(n["noncalcified_hu"], "noncalcified_hu", -100, 129);
+    if (n["calcium_hu"]) p.calcium_hu = r_.number(n["calcium_hu"], "calcium_hu", 130, 3071);
+  }
+
+  const YamlReader& r_;
+  uint64_t seed_;
+};
+
+}  // namespace
+
+std::vector<Scene> parse_spec(const std::string& text, const std::string& file, uint64_t seed) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw usage_error(fmt::format("{}:{}:{}", file, e.mark.line + 1, e.mark.column + 1), e.msg);
+  }
+  const YamlReader r(file);
+  if (!root || root.IsNull()) throw usage_error(file, "empty phantom spec, expected a dataset map or 'datasets:'");
+  const SpecParser parser(r, seed);
+  std::vector<Scene> scenes;
+  if (root.IsMap() && root["datasets"]) {
+    r.keys(root, "a spec with 'datasets'", {"datasets"});
+    const YAML::Node list = root["datasets"];
+    if (!list.IsSequence() || list.size() == 0) r.fail(list, "'datasets' must be a non-empty list");
+    for (const auto& d : list) {
+      scenes.push_back(parser.dataset(d));
+      for (size_t i = 0; i + 1 < scenes.size(); ++i)
+        if (scenes[i].name == scenes.back().name) r.fail(d["name"], fmt::format("two datasets are named '{}'", scenes.back().name));
+    }
+  } else {
+    scenes.push_back(parser.dataset(root));
+  }
+  return scenes;
+}
+
+std::vector<Scene> load_spec(const std::string& path, uint64_t seed) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw usage_error(path, "cannot read phantom spec (no such file, or not a built-in phantom or suite)");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_spec(ss.str(), path, seed);
+}
+
+}  // namespace stenomap::phantoms
