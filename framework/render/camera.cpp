@@ -1,0 +1,88 @@
+#include "framework/render/camera.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <vector>
+
+#include "framework/util/error.h"
+
+namespace stenomap::render {
+namespace {
+
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+Vec3 normalized(const Vec3& a) {
+  float n = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+  return {a[0] / n, a[1] / n, a[2] / n};
+}
+
+}  // namespace
+
+Camera Camera::parse(const std::string& text, const std::string& what) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      size_t used = 0;
+      v.push_back(std::stod(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw usage_error(what, fmt::format("expected az,el,zoom in degrees, degrees and a factor, found '{}'", text));
+    }
+  }
+  if (v.size() != 3 || !(v[2] > 0))
+    throw usage_error(what, fmt::format("expected az,el,zoom with zoom > 0, found '{}'", text));
+  Camera c;
+  c.azimuth_deg = v[0];
+  c.elevation_deg = v[1];
+  c.zoom = v[2];
+  return c;
+}
+
+Vec3 volume_extent(const Geometry& g) {
+  return {float(g.size[0] * g.spacing[0]), float(g.size[1] * g.spacing[1]), float(g.size[2] * g.spacing[2])};
+}
+
+RayFrame ray_frame(const Camera& camera, const Geometry& g, int width, int height) {
+  Vec3 ext = volume_extent(g);
+  Vec3 centre{ext[0] / 2, ext[1] / 2, ext[2] / 2};
+  if (camera.look_at[0] >= 0) centre = {float(camera.look_at[0]), float(camera.look_at[1]), float(camera.look_at[2])};
+  float radius = 0.5f * std::sqrt(ext[0] * ext[0] + ext[1] * ext[1] + ext[2] * ext[2]);
+  double az = camera.azimuth_deg * std::numbers::pi / 180;
+  double el = std::clamp(camera.elevation_deg, -89.9, 89.9) * std::numbers::pi / 180;
+  RayFrame f;
+  f.forward = normalized({float(-std::sin(az) * std::cos(el)), float(std::cos(az) * std::cos(el)), float(-std::sin(el))});
+  f.right = normalized(cross(f.forward, {0, 0, 1}));
+  f.up = cross(f.right, f.forward);
+  f.perspective = camera.perspective;
+  f.aspect = float(width) / float(height);
+  float distance;
+  if (camera.perspective) {
+    f.half_height = float(std::tan(camera.fov_deg * std::numbers::pi / 360));
+    distance = float(radius / std::sin(camera.fov_deg * std::numbers::pi / 360) / camera.zoom);
+  } else {
+    f.half_height = float(radius / camera.zoom);
+    distance = 2 * radius;
+  }
+  for (int i = 0; i < 3; ++i) f.eye[i] = centre[i] - distance * f.forward[i];
+  return f;
+}
+
+void RayFrame::ray(float u, float v, Vec3& origin, Vec3& direction) const {
+  if (perspective) {
+    origin = eye;
+    for (int i = 0; i < 3; ++i) direction[i] = forward[i] + (u * right[i] + v * up[i]) * half_height;
+    direction = normalized(direction);
+  } else {
+    for (int i = 0; i < 3; ++i) origin[i] = eye[i] + (u * right[i] + v * up[i]) * half_height;
+    direction = forward;
+  }
+}
+
+}  // namespace stenomap::render

@@ -1,0 +1,44 @@
+#pragma once
+// The camera orbits a look-at point of the volume. Rendering happens in the volume's own
+// frame: the box [0, n_x*s_x] x [0, n_y*s_y] x [0, n_z*s_z] mm (the voxel grid with its
+// spacing; origin and direction are not applied). Azimuth 0, elevation 0 looks along +y
+// with +z up and +x to the right (for an LPS CT: from anterior, head up, radiological
+// left-right). Azimuth turns the eye about z, positive elevation raises it towards +z.
+#include <array>
+#include <string>
+
+#include "framework/volume/volume.h"
+
+namespace stenomap::render {
+
+using Vec3 = std::array<float, 3>;
+
+struct Camera {
+  double azimuth_deg = 0, elevation_deg = 0;
+  double zoom = 1;                  // 1: the whole volume fits the image height
+  std::array<double, 3> look_at{-1, -1, -1};  // mm in the volume frame; negative: the box centre
+  bool perspective = false;
+  double fov_deg = 30;              // vertical field of view, perspective only
+
+  // "az,el,zoom" as on the command line; a usage error names `what`.
+  static Camera parse(const std::string& text, const std::string& what);
+};
+
+// The per-frame ray set-up both ray casters share. A pixel's ray is
+//   ortho:        origin = eye + (u*right + v*up) * half_height, direction = forward
+//   perspective:  origin = eye, direction = normalize(forward + (u*right + v*up) * half_height)
+// with u = ((x + 0.5) / W * 2 - 1) * W/H and v = 1 - (y + 0.5) / H * 2 (y = 0 is the top row).
+struct RayFrame {
+  Vec3 eye, forward, right, up;
+  float half_height;  // ortho: mm; perspective: tan(fov/2)
+  bool perspective;
+  float aspect;       // W/H
+
+  void ray(float u, float v, Vec3& origin, Vec3& direction) const;
+};
+
+// Extent of the volume box in mm.
+Vec3 volume_extent(const Geometry& g);
+RayFrame ray_frame(const Camera& camera, const Geometry& g, int width, int height);
+
+}  // namespace stenomap::render

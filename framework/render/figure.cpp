@@ -1,0 +1,227 @@
+#include "framework/render/figure.h"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <map>
+#include <opencv2/imgproc.hpp>
+
+#include "framework/io/image_io.h"
+#include "framework/render/mpr.h"
+#include "framework/render/paraview_preset.h"
+#include "framework/render/scene_inputs.h"
+#include "framework/util/atomic_file.h"
+#include "framework/util/error.h"
+#include "framework/util/results.h"
+
+namespace stenomap::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Reads typed values from the YAML with errors naming file:line and the key.
+class FigureReader {
+ public:
+  explicit FigureReader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& why) const {
+    const YAML::Mark m = at.Mark();
+    throw usage_error(fmt::format("{}:{}: {}", file_, m.line + 1, key), why);
+  }
+  void keys(const YAML::Node& n, const std::string& where, const std::vector<std::string>& allowed) const {
+    if (!n.IsMap()) fail(n, where, "expected a map of keys");
+    for (const auto& kv : n) {
+      auto k = kv.first.as<std::string>();
+      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
+        std::string hint = closest_name(k, allowed);
+        fail(kv.first, where + "." + k, hint.empty() ? "unknown key" : fmt::format("unknown key (did you mean '{}'?)", hint));
+      }
+    }
+  }
+  template <class T>
+  T scalar(const YAML::Node& n, const std::string& key, T fallback, const char* expected) const {
+    if (!n[key]) return fallback;
+    try {
+      return n[key].as<T>();
+    } catch (const YAML::Exception&) {
+      fail(n[key], key, fmt::format("expected {}", expected));
+    }
+  }
+  std::vector<double> numbers(const YAML::Node& n, const std::string& key, std::vector<double> fallback, size_t count) const {
+    if (!n[key]) return fallback;
+    auto v = scalar<std::vector<double>>(n, key, {}, "a list of numbers");
+    if (v.size() != count) fail(n[key], key, fmt::format("expected a list of {} numbers", count));
+    return v;
+  }
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
+std::string resolve(const std::string& base, const std::string& path) {
+  return fs::path(path).is_absolute() ? path : (fs::path(base) / path).lexically_normal().string();
+}
+
+struct Loaded {
+  std::map<std::string, Volume<float>> volumes, maps;
+  const Volume<float>& volume(const std::string& path) {
+    auto it = volumes.find(path);
+    return it != volumes.end() ? it->second : volumes.emplace(path, read_intensity(path)).first->second;
+  }
+  // A stenosis map rendered as the volume itself (values in [0,1]).
+  const Volume<float>& unit_map(const std::string& path) {
+    auto it = maps.find(path);
+    return it != maps.end() ? it->second : maps.emplace(path, read_unit_map(path, read_header(path).geometry)).first->second;
+  }
+  const Volume<float>& map(const std::string& path, const Geometry& like) {
+    auto it = maps.find(path);
+    return it != maps.end() ? it->second : maps.emplace(path, read_unit_map(path, like)).first->second;
+  }
+};
+
+// A parameter value as `--set` text: scalars as written, lists joined with commas.
+std::string scalar_text(const YAML::Node& n) {
+  if (!n.IsSequence()) return n.as<std::string>();
+  std::string s;
+  for (const auto& e : n) s += (s.empty() ? "" : ",") + e.as<std::string>();
+  return s;
+}
+
+Rgb rgb_of(const std::vector<double>& v) { return {float(v[0]), float(v[1]), float(v[2])}; }
+
+Image render_panel(const FigureReader& r, const YAML::Node& p, const std::string& yaml_dir, const FigureRun& run,
+                   Backend backend, std::array<int, 2> size, Loaded& loaded, std::map<Backend, std::unique_ptr<Renderer>>& renderers) {
+  const std::string data = run.data_dir;
+  if (!p["volume"]) r.fail(p, "volume", "missing: the intensity volume of the panel");
+  const std::string volume_path = resolve(data, r.scalar<std::string>(p, "volume", "", "a path"));
+  const Volume<float>& volume = r.scalar<bool>(p, "volume_is_map", false, "true or false")
+                                    ? loaded.unit_map(volume_path)
+                                    : loaded.volume(volume_path);
+  std::optional<Volume<float>> map;
+  if (p["map"]) map = loaded.map(resolve(data, r.scalar<std::string>(p, "map", "", "a path")), volume.geometry());
+
+  if (r.scalar<std::string>(p, "kind", "render", "render or mpr") == "mpr") {
+    MprOptions o;
+    auto at = r.numbers(p, "at", {-1, -1, -1}, 3);
+    for (int a = 0; a < 3; ++a) o.at[a] = int64_t(at[a]);
+    o.window = r.scalar<double>(p, "window", o.window, "a window width in HU");
+    o.level = r.scalar<double>(p, "level", o.level, "a level in HU");
+    if (p["roi"]) {
+      auto roi = r.numbers(p, "roi", {}, 6);
+      o.roi = std::array<int64_t, 6>{};
+      for (int i = 0; i < 6; ++i) (*o.roi)[i] = int64_t(roi[i]);
+    }
+    o.map = map;
+    return render_mpr(volume, o);
+  }
+
+  if (!p["tf"]) r.fail(p, "tf", "missing: a ParaView preset for the 1-D TF");
+  RenderScene scene;
+  scene.intensity = volume;
+  scene.tf = read_paraview_preset(resolve(yaml_dir, r.scalar<std::string>(p, "tf", "", "a path")));
+  std::vector<std::string> assignments;
+  if (p["set"]) {
+    if (!p["set"].IsMap()) r.fail(p["set"], "set", "expected a map of parameter: value");
+    for (const auto& kv : p["set"]) assignments.push_back(kv.first.as<std::string>() + "=" + scalar_text(kv.second));
+  }
+  ClassificationInputs inputs;
+  inputs.stenosis_map = map;
+  try {
+    scene.strategy = make_strategy(r.scalar<std::string>(p, "strategy", "tf1d", "a strategy name"), assignments, inputs);
+  } catch (const Error& e) {
+    r.fail(p["strategy"] ? p["strategy"] : p, "strategy", e.what());
+  }
+  ViewSettings view;
+  view.width = size[0];
+  view.height = size[1];
+  auto cam = r.numbers(p, "camera", {0, 0, 1}, 3);
+  view.camera.azimuth_deg = cam[0];
+  view.camera.elevation_deg = cam[1];
+  view.camera.zoom = cam[2];
+  view.camera.perspective = r.scalar<bool>(p, "perspective", false, "true or false");
+  view.background = rgb_of(r.numbers(p, "background", {0, 0, 0}, 3));
+  auto clip = r.numbers(p, "clip", {0, 0, 0, 1, 1, 1}, 6);
+  view.clip = {{float(clip[0]), float(clip[1]), float(clip[2])}, {float(clip[3]), float(clip[4]), float(clip[5])}};
+  view.step_voxels = r.scalar<float>(p, "step", view.step_voxels, "a step in voxels");
+  if (!(view.step_voxels > 0.01f)) r.fail(p["step"], "step", "expected a step above 0.01 voxels");
+
+  auto& renderer = renderers[backend];
+  if (!renderer) renderer = make_renderer(backend);
+  renderer->load(scene);
+  return renderer->render(view);
+}
+
+}  // namespace
+
+Image compose_panels(const std::vector<Image>& panels, const std::vector<std::string>& captions, const std::string& title) {
+  const int gap = 8, caption_h = 30, title_h = title.empty() ? 0 : 40;
+  int width = gap, height = 0;
+  for (const auto& p : panels) width += p.width + gap, height = std::max(height, p.height);
+  cv::Mat canvas(title_h + height + caption_h, width, CV_8UC3, cv::Scalar(0, 0, 0));
+  auto text = [&](const std::string& s, int x, int y, double scale) {
+    cv::putText(canvas, s, {x, y}, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  };
+  if (!title.empty()) text(title, gap, 26, 0.6);
+  int x = gap;
+  for (size_t i = 0; i < panels.size(); ++i) {
+    const Image& p = panels[i];
+    cv::Mat src(p.height, p.width, CV_8UC3, const_cast<uint8_t*>(p.rgb.data()));
+    src.copyTo(canvas(cv::Rect(x, title_h, p.width, p.height)));
+    if (i < captions.size()) text(captions[i], x, title_h + height + 20, 0.45);
+    x += p.width + gap;
+  }
+  Image out;
+  out.width = canvas.cols;
+  out.height = canvas.rows;
+  out.rgb.assign(canvas.data, canvas.data + canvas.total() * 3);
+  return out;
+}
+
+std::string render_figure(const std::string& yaml_path, const std::string& out_dir, const FigureRun& run) {
+  FigureReader r(yaml_path);
+  if (!fs::is_regular_file(yaml_path)) throw usage_error(yaml_path, "no such figure file");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(yaml_path);
+  } catch (const YAML::ParserException& e) {
+    throw usage_error(fmt::format("{}:{}", yaml_path, e.mark.line + 1), "YAML syntax error: " + e.msg);
+  }
+  r.keys(root, "figure", {"title", "panel_size", "backend", "panels"});
+  auto size = r.numbers(root, "panel_size", {320, 320}, 2);
+  if (size[0] < 8 || size[1] < 8 || size[0] > 8192 || size[1] > 8192)
+    r.fail(root["panel_size"], "panel_size", "expected a width and height between 8 and 8192 pixels");
+  Backend backend = run.backend.value_or(Backend::Cpu);
+  if (!run.backend && root["backend"]) {
+    try {
+      backend = parse_backend(r.scalar<std::string>(root, "backend", "cpu", "gl or cpu"));
+    } catch (const Error& e) {
+      r.fail(root["backend"], "backend", e.reason());
+    }
+  }
+  const YAML::Node panels = root["panels"];
+  if (!panels || !panels.IsSequence() || panels.size() == 0) r.fail(root, "panels", "expected a list of panels");
+
+  const std::string yaml_dir = fs::path(yaml_path).parent_path().string();
+  Loaded loaded;
+  std::map<Backend, std::unique_ptr<Renderer>> renderers;
+  std::vector<Image> images;
+  std::vector<std::string> captions;
+  for (size_t i = 0; i < panels.size(); ++i) {
+    const YAML::Node p = panels[i];
+    r.keys(p, fmt::format("panels[{}]", i),
+           {"caption", "kind", "volume", "volume_is_map", "map", "tf", "strategy", "set", "camera", "perspective", "background", "clip",
+            "step", "at", "window", "level", "roi"});
+    auto kind = r.scalar<std::string>(p, "kind", "render", "render or mpr");
+    if (kind != "render" && kind != "mpr") r.fail(p["kind"], "kind", fmt::format("expected render or mpr, found '{}'", kind));
+    captions.push_back(r.scalar<std::string>(p, "caption", "", "a caption"));
+    images.push_back(render_panel(r, p, yaml_dir, run, backend, {int(size[0]), int(size[1])}, loaded, renderers));
+  }
+  ensure_directory(out_dir);
+  std::string out = (fs::path(out_dir) / (fs::path(yaml_path).stem().string() + ".png")).string();
+  write_png(compose_panels(images, captions, r.scalar<std::string>(root, "title", "", "a title")), out);
+  return out;
+}
+
+}  // namespace stenomap::render

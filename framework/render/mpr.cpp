@@ -1,0 +1,116 @@
+#include "framework/render/mpr.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "framework/util/error.h"
+
+namespace stenomap::render {
+namespace {
+
+// One slice: which volume axes run along the panel's columns and rows, and whether rows
+// count up (z up) or down.
+struct SlicePlane {
+  int column_axis, row_axis, normal_axis;
+  bool rows_up;
+};
+
+constexpr SlicePlane planes[3] = {{0, 1, 2, false}, {0, 2, 1, true}, {1, 2, 0, true}};
+
+int panel_pixels(const Geometry& g, int axis, double pixel_mm) {
+  return std::max(1, static_cast<int>(std::lround(g.size[axis] * g.spacing[axis] / pixel_mm)));
+}
+
+// The voxel index along `axis` under panel pixel p (nearest voxel at the pixel centre).
+int64_t voxel_under(const Geometry& g, int axis, int p, double pixel_mm) {
+  return std::clamp<int64_t>(static_cast<int64_t>(std::floor((p + 0.5) * pixel_mm / g.spacing[axis])), 0, g.size[axis] - 1);
+}
+
+Rgb blend(Rgb a, Rgb b, float t) { return {a.r + t * (b.r - a.r), a.g + t * (b.g - a.g), a.b + t * (b.b - a.b)}; }
+
+bool in_roi(const std::array<int64_t, 6>& roi, const std::array<int64_t, 3>& voxel) {
+  for (int a = 0; a < 3; ++a)
+    if (voxel[a] < roi[a] || voxel[a] > roi[3 + a]) return false;
+  return true;
+}
+
+void draw_slice(Image& out, int x0, const Volume<float>& v, const MprOptions& o, const std::array<int64_t, 3>& at,
+                const SlicePlane& p, double pixel_mm) {
+  const Geometry& g = v.geometry();
+  const int w = panel_pixels(g, p.column_axis, pixel_mm), h = panel_pixels(g, p.row_axis, pixel_mm);
+  const float lo = float(o.level - o.window / 2), width = float(o.window);
+  for (int py = 0; py < h; ++py)
+    for (int px = 0; px < w; ++px) {
+      int row = p.rows_up ? h - 1 - py : py;
+      auto voxel_at = [&](int col_pixel, int row_pixel) {
+        std::array<int64_t, 3> idx = at;
+        idx[p.column_axis] = voxel_under(g, p.column_axis, col_pixel, pixel_mm);
+        idx[p.row_axis] = voxel_under(g, p.row_axis, row_pixel, pixel_mm);
+        return idx;
+      };
+      auto idx = voxel_at(px, row);
+      float grey = std::clamp((v(idx[0], idx[1], idx[2]) - lo) / width, 0.0f, 1.0f);
+      Rgb c{grey, grey, grey};
+      if (o.map) c = blend(c, o.map_color, o.map_opacity * (*o.map)(idx[0], idx[1], idx[2]));
+      if (o.roi) {
+        auto inside = [&](int col_pixel, int row_pixel) {
+          return col_pixel >= 0 && col_pixel < w && row_pixel >= 0 && row_pixel < h &&
+                 in_roi(*o.roi, voxel_at(col_pixel, row_pixel));
+        };
+        if (inside(px, row) && !(inside(px - 1, row) && inside(px + 1, row) && inside(px, row - 1) && inside(px, row + 1)))
+          c = o.roi_color;
+      }
+      out.set(x0 + px, py, c);
+    }
+}
+
+}  // namespace
+
+std::vector<int64_t> parse_integers(const std::string& text, size_t count, const std::string& what) {
+  std::vector<int64_t> v;
+  std::stringstream ss(text);
+  std::string item;
+  bool ok = true;
+  while (ok && std::getline(ss, item, ',')) {
+    size_t used = 0;
+    try {
+      v.push_back(std::stoll(item, &used));
+    } catch (const std::exception&) {
+    }
+    ok = used > 0 && used == item.size();
+  }
+  if (!ok || v.size() != count)
+    throw usage_error(what, fmt::format("expected {} comma-separated voxel indices, found '{}'", count, text));
+  return v;
+}
+
+Image render_mpr(const Volume<float>& volume, const MprOptions& o) {
+  const Geometry& g = volume.geometry();
+  if (volume.empty()) throw usage_error("mpr", "the volume is empty");
+  if (o.map && o.map->geometry().size != g.size) throw usage_error("--map", "expected a map on the volume's grid");
+  if (!(o.window > 0)) throw usage_error("--window", "expected a window width > 0 HU");
+  std::array<int64_t, 3> at = o.at;
+  for (int a = 0; a < 3; ++a) {
+    if (at[a] < 0) at[a] = g.size[a] / 2;
+    if (at[a] >= g.size[a])
+      throw usage_error("--at", fmt::format("voxel {} is outside the volume ({})", at[a], g.describe()));
+  }
+  double pixel_mm = o.pixel_mm > 0 ? o.pixel_mm : std::min({g.spacing[0], g.spacing[1], g.spacing[2]});
+  int width = 0, height = 0;
+  for (const auto& p : planes) {
+    width += panel_pixels(g, p.column_axis, pixel_mm);
+    height = std::max(height, panel_pixels(g, p.row_axis, pixel_mm));
+  }
+  Image out(width + 2 * o.gap, height);
+  int x0 = 0;
+  for (const auto& p : planes) {
+    draw_slice(out, x0, volume, o, at, p, pixel_mm);
+    x0 += panel_pixels(g, p.column_axis, pixel_mm) + o.gap;
+  }
+  return out;
+}
+
+}  // namespace stenomap::render

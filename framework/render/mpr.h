@@ -1,0 +1,34 @@
+#pragma once
+// Multi-planar reformation: axial, coronal and sagittal slices through one voxel, side
+// by side, each at the same physical scale (one pixel = `pixel_mm`), grey values by a
+// window/level, the stenosis map as a coloured overlay whose opacity grows with the
+// degree of constriction, and an optional ROI box outline.
+//   axial:    x to the right, y down        (slice z = at.z)
+//   coronal:  x to the right, z up          (slice y = at.y)
+//   sagittal: y to the right, z up          (slice x = at.x)
+#include <array>
+#include <optional>
+
+#include "framework/render/image.h"
+#include "framework/volume/volume.h"
+
+namespace stenomap::render {
+
+struct MprOptions {
+  std::array<int64_t, 3> at{-1, -1, -1};  // voxel index; -1 on an axis: the centre
+  double window = 800, level = 200;       // HU
+  double pixel_mm = 0;                    // 0: the smallest spacing
+  std::optional<Volume<float>> map;       // [0,1] on the volume's grid
+  Rgb map_color{0, 1, 0};                 // drawn with opacity map_opacity * S_map
+  float map_opacity = 0.9f;
+  std::optional<std::array<int64_t, 6>> roi;  // x0,y0,z0,x1,y1,z1 voxel indices, inclusive
+  Rgb roi_color{1, 0.8f, 0};
+  int gap = 4;                            // pixels between panels
+};
+
+Image render_mpr(const Volume<float>& volume, const MprOptions& options);
+
+// Parses "a,b,c" (or six values for an ROI) as integers; a usage error names `what`.
+std::vector<int64_t> parse_integers(const std::string& text, size_t count, const std::string& what);
+
+}  // namespace stenomap::render

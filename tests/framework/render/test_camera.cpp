@@ -1,0 +1,74 @@
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+
+#include "framework/render/camera.h"
+#include "framework/util/error.h"
+
+using namespace stenomap;
+using namespace stenomap::render;
+
+namespace {
+float dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Geometry cube(int n, double s) {
+  Geometry g;
+  g.size = {n, n, n};
+  g.spacing = {s, s, s};
+  return g;
+}
+}  // namespace
+
+TEST_CASE("the default view looks along +y with +z up and +x to the right") {
+  RayFrame f = ray_frame(Camera{}, cube(10, 1), 100, 100);
+  CHECK(f.forward[1] == Approx(1));
+  CHECK(f.up[2] == Approx(1));
+  CHECK(f.right[0] == Approx(1));
+}
+
+TEST_CASE("azimuth turns the view about z and elevation looks down from above") {
+  Camera c;
+  c.azimuth_deg = 90;
+  RayFrame f = ray_frame(c, cube(10, 1), 64, 64);
+  CHECK(f.forward[0] == Approx(-1).margin(1e-6));
+  c.azimuth_deg = 0;
+  c.elevation_deg = 30;
+  f = ray_frame(c, cube(10, 1), 64, 64);
+  CHECK(f.forward[2] == Approx(-0.5).margin(1e-6));
+  CHECK(dot(f.forward, f.up) == Approx(0).margin(1e-6));
+  CHECK(dot(f.forward, f.right) == Approx(0).margin(1e-6));
+  CHECK(dot(f.right, f.up) == Approx(0).margin(1e-6));
+}
+
+TEST_CASE("the centre ray passes through the look-at point in both projections") {
+  for (bool perspective : {false, true}) {
+    Camera c;
+    c.azimuth_deg = 37;
+    c.elevation_deg = -12;
+    c.perspective = perspective;
+    c.look_at = {3, 4, 5};
+    RayFrame f = ray_frame(c, cube(20, 0.5), 80, 60);
+    Vec3 o, d;
+    f.ray(0, 0, o, d);
+    Vec3 to{3 - o[0], 4 - o[1], 5 - o[2]};
+    float along = dot(to, d);
+    float off = std::sqrt(std::max(0.0f, dot(to, to) - along * along));
+    CHECK(off == Approx(0).margin(1e-3));
+  }
+}
+
+TEST_CASE("zoom narrows the orthographic view in proportion") {
+  Camera c;
+  float h1 = ray_frame(c, cube(16, 1), 64, 64).half_height;
+  c.zoom = 2;
+  CHECK(ray_frame(c, cube(16, 1), 64, 64).half_height == Approx(h1 / 2));
+}
+
+TEST_CASE("camera text is az,el,zoom and anything else is refused naming the option") {
+  Camera c = Camera::parse("30,-10,1.5", "--camera");
+  CHECK(c.azimuth_deg == 30);
+  CHECK(c.elevation_deg == -10);
+  CHECK(c.zoom == 1.5);
+  CHECK_THROWS_WITH(Camera::parse("30,10", "--camera"), Catch::Contains("--camera"));
+  CHECK_THROWS_WITH(Camera::parse("a,b,c", "--camera"), Catch::Contains("az,el,zoom"));
+  CHECK_THROWS_WITH(Camera::parse("0,0,0", "--camera"), Catch::Contains("zoom > 0"));
+}

@@ -1,0 +1,108 @@
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+#include "framework/io/image_io.h"
+#include "framework/render/figure.h"
+#include "framework/render/paraview_preset.h"
+#include "framework/util/error.h"
+#include "tests/framework/render/render_fixtures.h"
+#include "tests/support.h"
+
+using namespace stenomap;
+using namespace stenomap::render;
+
+namespace {
+
+// A data folder with a small tube scene and a TF preset next to the figure file.
+struct FigureFixture {
+  test::TempDir dir;
+  FigureFixture() {
+    TubeScene s = three_tube_scene(32);
+    std::filesystem::create_directories(dir / "data");
+    write_volume(s.intensity, dir / "data/volume.mha");
+    write_volume(quantize_unit_interval(s.map), dir / "data/map.mha");
+    write_paraview_preset(test::lumen_tf(), dir / "lumen.json");
+  }
+  std::string figure(const std::string& yaml) {
+    test::write_file(dir / "fig.yaml", yaml);
+    return dir / "fig.yaml";
+  }
+  FigureRun run() {
+    FigureRun r;
+    r.data_dir = dir / "data";
+    return r;
+  }
+};
+
+const char* const two_panels = R"(title: "two panels"
+panel_size: [48, 40]
+backend: cpu
+panels:
+  - caption: "(a) conventional"
+    volume: volume.mha
+    tf: lumen.json
+    camera: [0, 20, 1.2]
+  - caption: "(b) stenosis"
+    volume: volume.mha
+    map: map.mha
+    tf: lumen.json
+    strategy: stenosis
+    set: {delta: 0.3, constrict_color: [0, 0, 1]}
+  - caption: "(c) slices"
+    kind: mpr
+    volume: volume.mha
+    map: map.mha
+)";
+
+}  // namespace
+
+TEST_CASE("a figure puts its panels side by side with captions and a title") {
+  FigureFixture f;
+  std::string out = render_figure(f.figure(two_panels), f.dir / "out", f.run());
+  CHECK(out == f.dir / "out/fig.png");
+  Image img = read_png(out);
+  // 8-pixel gaps; MPR of 32^3 at 0.5 mm: 3 x 32 pixels + 2 x 4 gaps
+  CHECK(img.width == 8 + 48 + 8 + 48 + 8 + (3 * 32 + 8) + 8);
+  CHECK(img.height == 40 + 40 + 30);  // title, the tallest panel, captions
+}
+
+TEST_CASE("composed panels keep their pixels") {
+  Image a(10, 12, {1, 0, 0}), b(6, 5, {0, 1, 0});
+  Image c = compose_panels({a, b}, {"a", "b"}, "");
+  CHECK(c.pixel(8, 0)[0] == 255);
+  CHECK(c.pixel(8 + 10 + 8, 0)[1] == 255);
+  CHECK(c.height == 12 + 30);
+}
+
+TEST_CASE("a figure with an unknown key is refused naming the file, line and key, and writes nothing") {
+  FigureFixture f;
+  std::string yaml = f.figure("panels:\n  - volume: volume.mha\n    tf: lumen.json\n    camra: [0, 0, 1]\n");
+  try {
+    render_figure(yaml, f.dir / "out", f.run());
+    FAIL("no error");
+  } catch (const Error& e) {
+    CHECK_THAT(e.what(), Catch::Contains("fig.yaml:4") && Catch::Contains("camra") && Catch::Contains("camera"));
+  }
+  CHECK_FALSE(std::filesystem::exists(f.dir / "out/fig.png"));
+}
+
+TEST_CASE("a figure panel with a missing volume or a bad strategy parameter names it") {
+  FigureFixture f;
+  CHECK_THROWS_WITH(render_figure(f.figure("panels:\n  - volume: nothing.mha\n    tf: lumen.json\n"), f.dir / "out", f.run()),
+                    Catch::Contains("nothing.mha"));
+  CHECK_THROWS_WITH(render_figure(f.figure("panels:\n  - volume: volume.mha\n    map: map.mha\n    tf: lumen.json\n"
+                                           "    strategy: stenosis\n    set: {delta: 2}\n"),
+                                  f.dir / "out", f.run()),
+                    Catch::Contains("fig.yaml:5") && Catch::Contains("delta"));
+}
+
+TEST_CASE("the shipped figure files are well formed") {
+  for (const auto& e : std::filesystem::directory_iterator(STENOMAP_SOURCE_DIR "/experiments/figures")) {
+    if (e.path().extension() != ".yaml") continue;
+    INFO(e.path());
+    // Without their data the first panel's volume is missing; anything else is a defect.
+    FigureRun run;
+    run.data_dir = "/nonexistent";
+    CHECK_THROWS_WITH(render_figure(e.path().string(), "/nonexistent/out", run), Catch::Contains("/nonexistent/"));
+  }
+}
