@@ -43,6 +43,15 @@ find_package(Python3 COMPONENTS Interpreter)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# The hot loops (Hessian, measures) use AVX2/FMA where the build machine has them.
+set(STENOMAP_SIMD_FLAGS "")
+if(EXISTS /proc/cpuinfo)
+  file(READ /proc/cpuinfo cpuinfo)
+  if(cpuinfo MATCHES " avx2 " AND cpuinfo MATCHES " fma ")
+    set(STENOMAP_SIMD_FLAGS -mavx2 -mfma)
+  endif()
+endif()
+
 # Code version for provenance, refreshed on every build (not only at configure time).
 add_custom_target(stenomap_version_file
   COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/code_version.cpp

@@ -9,7 +9,7 @@ target_include_directories(stenomap_util PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BI
 target_link_libraries(stenomap_util PUBLIC fmt::fmt nlohmann_json::nlohmann_json TBB::tbb
   PRIVATE Eigen3::Eigen yaml-cpp stenomap_opencv)
 
-add_library(stenomap_volume STATIC volume/volume.cpp)
+add_library(stenomap_volume STATIC volume/volume.cpp volume/morphology.cpp)
 target_link_libraries(stenomap_volume PUBLIC stenomap_util)
 
 add_library(stenomap_registry STATIC registry/parameter.cpp registry/registry.cpp)

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "framework/volume/morphology.h"
 #include "framework/volume/volume.h"
 
 using namespace stenomap;
@@ -62,4 +63,28 @@ TEST_CASE("statistics count NaNs and exclude them from min, max, mean and std", 
   CHECK(s.mean == Approx(3));
   CHECK(s.std == Approx(std::sqrt(8.0 / 3.0)));
   CHECK_THROWS(require_finite(v, "x"));
+}
+
+TEST_CASE("cube dilation equals the brute-force chessboard neighbourhood", "[volume][morphology]") {
+  Geometry g;
+  g.size = {13, 11, 9};
+  Volume<uint8_t> m(g, 0);
+  uint32_t state = 12345;
+  for (auto& v : m) {
+    state = state * 1664525u + 1013904223u;
+    v = (state >> 24) < 6 ? 1 : 0;
+  }
+  for (int r : {1, 2}) {
+    Volume<uint8_t> d = m.clone();
+    dilate_cube(d, r);
+    for (int64_t z = 0; z < m.nz(); ++z)
+      for (int64_t y = 0; y < m.ny(); ++y)
+        for (int64_t x = 0; x < m.nx(); ++x) {
+          uint8_t want = 0;
+          for (int64_t c = z - r; c <= z + r; ++c)
+            for (int64_t b = y - r; b <= y + r; ++b)
+              for (int64_t a = x - r; a <= x + r; ++a) want |= m.inside(a, b, c) && m(a, b, c);
+          REQUIRE(d(x, y, z) == want);
+        }
+  }
 }

@@ -1,0 +1,297 @@
+#include "methods/hessian/hessian_eigen.h"
+
+#include <oneapi/tbb/enumerable_thread_specific.h>
+#include <oneapi/tbb/parallel_for.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "framework/util/error.h"
+#include "methods/hessian/gaussian_kernels.h"
+#include "methods/hessian/symmetric_eigen3.h"
+
+namespace stenomap {
+
+namespace {
+
+inline int64_t clamp_index(int64_t i, int64_t n) { return i < 0 ? 0 : (i >= n ? n - 1 : i); }
+
+// Fused, symmetric correlation of one source with up to three kernels of orders
+// 0, 1, 2 (even orders symmetric, order 1 antisymmetric):
+//   out_o = k_o[0] row(i) + sum_{t>0} k_o[t] (row(i+t) +- row(i-t)),
+// over `count` contiguous floats; each source row is loaded once for all kernels and
+// the inner loop vectorises. row() maps an index, possibly outside the volume, to data.
+template <class RowFn>
+void correlate_fused(const GaussianKernel* const* k, const int* order, int nk, int64_t i, size_t count, RowFn row,
+                     float* const* out) {
+  const int r = k[0]->radius;
+  const float* c = row(i);
+  for (int o = 0; o < nk; ++o) {
+    const float w = (*k[o])[0];
+    float* __restrict dst = out[o];
+    for (size_t j = 0; j < count; ++j) dst[j] = w * c[j];
+  }
+  for (int t = 1; t <= r; ++t) {
+    const float* __restrict a = row(i + t);
+    const float* __restrict b = row(i - t);
+    if (nk == 3) {
+      const float w0 = (*k[0])[t], w1 = (*k[1])[t], w2 = (*k[2])[t];
+      float* __restrict d0 = out[0];
+      float* __restrict d1 = out[1];
+      float* __restrict d2 = out[2];
+      for (size_t j = 0; j < count; ++j) {
+        const float sum = a[j] + b[j], diff = a[j] - b[j];
+        d0[j] += w0 * sum;
+        d1[j] += w1 * diff;
+        d2[j] += w2 * sum;
+      }
+    } else {
+      for (int o = 0; o < nk; ++o) {
+        const float w = (*k[o])[t];
+        float* __restrict dst = out[o];
+        if (order[o] == 1)
+          for (size_t j = 0; j < count; ++j) dst[j] += w * (a[j] - b[j]);
+        else
+          for (size_t j = 0; j < count; ++j) dst[j] += w * (a[j] + b[j]);
+      }
+    }
+  }
+}
+
+// Eigenvalues of one row of Hessian components (xx, yy, zz, xy, xz, yz), written as
+// float. Plain pointers so the loop vectorises (with libmvec's acos/cos).
+void eigenvalues_of_row(const std::vector<float> (&h)[6], int64_t n, float* __restrict o1, float* __restrict o2,
+                        float* __restrict o3) {
+  const float* __restrict xx = h[0].data();
+  const float* __restrict yy = h[1].data();
+  const float* __restrict zz = h[2].data();
+  const float* __restrict xy = h[3].data();
+  const float* __restrict xz = h[4].data();
+  const float* __restrict yz = h[5].data();
+  for (int64_t x = 0; x < n; ++x) {
+    auto l = symmetric_eigenvalues(xx[x], yy[x], zz[x], xy[x], xz[x], yz[x]);
+    o1[x] = static_cast<float>(l[0]);
+    o2[x] = static_cast<float>(l[1]);
+    o3[x] = static_cast<float>(l[2]);
+  }
+}
+
+struct Kernels {
+  GaussianKernel g[3][3];  // [axis][order]
+};
+
+struct SlabScratch {
+  std::vector<float> input;             // input slices with halo
+  std::vector<float> s0, s1, s2;        // z-filtered slice (orders 0, 1, 2 along z)
+  std::vector<float> a[6];              // y-filtered: 00, 10, 20, 01, 11, 02 (y order, z order)
+  std::vector<float> pad[6];            // one x row padded by the radius
+  std::vector<float> h[6];              // one row of Hessian components
+  std::vector<float> l1, l2, l3, g;
+};
+
+void ensure(std::vector<float>& v, size_t n) {
+  if (v.size() < n) v.resize(n);
+}
+
+}  // namespace
+
+SliceProvider slices_of(const Volume<float>& image) {
+  return [&image](int64_t z, float* out) {
+    const size_t slice = static_cast<size_t>(image.nx() * image.ny());
+    std::copy(image.data() + slice * z, image.data() + slice * (z + 1), out);
+  };
+}
+
+void for_each_eigen_slab(const Geometry& grid, const SliceProvider& input, const HessianOptions& opt,
+                         const std::function<void(const EigenSlab&)>& consumer) {
+  if (opt.window < 3 || opt.window % 2 == 0)
+    throw usage_error("window", "must be an odd number of voxels >= 3, got " + std::to_string(opt.window));
+  if (!(opt.sigma_mm > 0)) throw usage_error("sigma", "must be > 0 mm");
+  const int64_t nx = grid.size[0], ny = grid.size[1], nz = grid.size[2];
+  const size_t slice = static_cast<size_t>(nx * ny);
+  if (slice == 0 || nz == 0) return;
+
+  Kernels K;
+  for (int axis = 0; axis < 3; ++axis)
+    for (int order = 0; order < 3; ++order)
+      K.g[axis][order] = gaussian_kernel(opt.sigma_mm / grid.spacing[axis], opt.window, order);
+  const int r = opt.window / 2;
+
+  // Physical scale of each component (index derivatives / spacings), sigma^2 and intensity.
+  const double norm = (opt.scale_normalized ? opt.sigma_mm * opt.sigma_mm : 1.0) * opt.intensity_scale;
+  const double sx = grid.spacing[0], sy = grid.spacing[1], sz = grid.spacing[2];
+  const float cxx = static_cast<float>(norm / (sx * sx)), cyy = static_cast<float>(norm / (sy * sy)),
+              czz = static_cast<float>(norm / (sz * sz)), cxy = static_cast<float>(norm / (sx * sy)),
+              cxz = static_cast<float>(norm / (sx * sz)), cyz = static_cast<float>(norm / (sy * sz));
+
+  if (opt.active && opt.gradient) throw usage_error("gradient", "an active mask cannot be combined with the eigenvalue gradient");
+  // Which rows (z, y) hold an active voxel; a slice is active if any of its rows is.
+  std::vector<uint8_t> row_active, slice_active;
+  if (opt.active) {
+    row_active.assign(static_cast<size_t>(ny * nz), 0);
+    slice_active.assign(static_cast<size_t>(nz), 0);
+    tbb::parallel_for(int64_t(0), nz, [&](int64_t z) {
+      for (int64_t y = 0; y < ny; ++y) {
+        const uint8_t* a = opt.active + static_cast<size_t>((z * ny + y) * nx);
+        uint8_t any = 0;
+        for (int64_t x = 0; x < nx; ++x) any |= a[x];
+        row_active[static_cast<size_t>(z * ny + y)] = any != 0;
+        slice_active[static_cast<size_t>(z)] |= any != 0;
+      }
+    });
+  }
+  auto is_active_row = [&](int64_t z, int64_t y) { return !opt.active || row_active[static_cast<size_t>(z * ny + y)]; };
+  auto is_active_slice = [&](int64_t z) { return !opt.active || slice_active[static_cast<size_t>(z)]; };
+
+  int64_t slab = opt.slab > 0 ? opt.slab : std::clamp<int64_t>(int64_t(4'000'000) / std::max<int64_t>(1, nx * ny), 4, 32);
+  slab = std::min(slab, nz);
+  const int64_t slabs = (nz + slab - 1) / slab;
+  tbb::enumerable_thread_specific<SlabScratch> scratch;
+
+  tbb::parallel_for(int64_t(0), slabs, [&](int64_t s) {
+    SlabScratch& S = scratch.local();
+    const int64_t z0 = s * slab, z1 = std::min(nz, z0 + slab);
+    const int64_t e0 = opt.gradient ? std::max<int64_t>(0, z0 - 1) : z0;  // eigen range
+    const int64_t e1 = opt.gradient ? std::min(nz, z1 + 1) : z1;
+    const int64_t in0 = e0 - r, in1 = e1 + r;  // input range (clamped on read)
+    const size_t in_count = static_cast<size_t>(in1 - in0), e_count = static_cast<size_t>(e1 - e0);
+
+    ensure(S.l1, e_count * slice), ensure(S.l2, e_count * slice), ensure(S.l3, e_count * slice);
+    bool any_active = false;
+    for (int64_t z = e0; z < e1; ++z) any_active |= is_active_slice(z);
+    if (!any_active) {
+      const size_t n = static_cast<size_t>(z1 - z0) * slice;
+      std::fill(S.l1.data(), S.l1.data() + n, 0.f), std::fill(S.l2.data(), S.l2.data() + n, 0.f);
+      std::fill(S.l3.data(), S.l3.data() + n, 0.f);
+      consumer(EigenSlab{z0, z1, S.l1.data(), S.l2.data(), S.l3.data(), nullptr});
+      return;
+    }
+    ensure(S.input, in_count * slice);
+    // Load each needed input slice once; clamped indices replicate the border slices.
+    for (int64_t z = in0; z < in1; ++z) {
+      int64_t c = clamp_index(z, nz);
+      float* dst = S.input.data() + static_cast<size_t>(z - in0) * slice;
+      if (c != z && z > in0 && clamp_index(z - 1, nz) == c)
+        std::copy(dst - slice, dst, dst);
+      else
+        input(c, dst);
+    }
+    ensure(S.s0, slice), ensure(S.s1, slice), ensure(S.s2, slice);
+    for (auto& v : S.a) ensure(v, slice);
+    for (auto& v : S.pad) ensure(v, static_cast<size_t>(nx + 2 * r));
+    for (auto& v : S.h) ensure(v, static_cast<size_t>(nx));
+
+    auto in_slice = [&](int64_t z) { return S.input.data() + static_cast<size_t>(z - in0) * slice; };
+    for (int64_t z = e0; z < e1; ++z) {
+      float* out1 = S.l1.data() + static_cast<size_t>(z - e0) * slice;
+      float* out2 = S.l2.data() + static_cast<size_t>(z - e0) * slice;
+      float* out3 = S.l3.data() + static_cast<size_t>(z - e0) * slice;
+      if (!is_active_slice(z)) {
+        std::fill(out1, out1 + slice, 0.f), std::fill(out2, out2 + slice, 0.f), std::fill(out3, out3 + slice, 0.f);
+        continue;
+      }
+      // z pass: the input buffer holds the halo slices (border-replicated) already
+      {
+        const GaussianKernel* kz[3] = {&K.g[2][0], &K.g[2][1], &K.g[2][2]};
+        const int orders[3] = {0, 1, 2};
+        float* outs[3] = {S.s0.data(), S.s1.data(), S.s2.data()};
+        correlate_fused(kz, orders, 3, z, slice, in_slice, outs);
+      }
+      // y pass, row by row: a[] = (y order, z order) 00, 10, 20 from s0; 01, 11 from s1; 02 from s2
+      for (int64_t y = 0; y < ny; ++y) {
+        if (!is_active_row(z, y)) continue;
+        const size_t off = static_cast<size_t>(y * nx);
+        auto rows_of = [&](const float* src) {
+          return [src, nx, ny](int64_t yy) { return src + static_cast<size_t>(clamp_index(yy, ny) * nx); };
+        };
+        const GaussianKernel* ky[3] = {&K.g[1][0], &K.g[1][1], &K.g[1][2]};
+        const int orders[3] = {0, 1, 2};
+        float* from_s0[3] = {S.a[0].data() + off, S.a[1].data() + off, S.a[2].data() + off};
+        float* from_s1[2] = {S.a[3].data() + off, S.a[4].data() + off};
+        float* from_s2[1] = {S.a[5].data() + off};
+        correlate_fused(ky, orders, 3, y, static_cast<size_t>(nx), rows_of(S.s0.data()), from_s0);
+        correlate_fused(ky, orders, 2, y, static_cast<size_t>(nx), rows_of(S.s1.data()), from_s1);
+        correlate_fused(ky, orders, 1, y, static_cast<size_t>(nx), rows_of(S.s2.data()), from_s2);
+      }
+      // x pass and eigenvalues, row by row
+      // Component c: (x order, source a[]) for xx, yy, zz, xy, xz, yz.
+      const int ord_x[6] = {2, 0, 0, 1, 1, 0}, src_a[6] = {0, 2, 5, 1, 3, 4};
+      const float scale[6] = {cxx, cyy, czz, cxy, cxz, cyz};
+      for (int64_t y = 0; y < ny; ++y) {
+        if (!is_active_row(z, y)) {
+          const size_t base = static_cast<size_t>(y * nx);
+          std::fill(out1 + base, out1 + base + nx, 0.f), std::fill(out2 + base, out2 + base + nx, 0.f);
+          std::fill(out3 + base, out3 + base + nx, 0.f);
+          continue;
+        }
+        for (int c = 0; c < 6; ++c) {
+          const float* row = S.a[src_a[c]].data() + static_cast<size_t>(y * nx);
+          float* p = S.pad[c].data();
+          for (int i = 0; i < r; ++i) p[i] = row[0], p[r + nx + i] = row[nx - 1];
+          std::copy(row, row + nx, p + r);
+          const GaussianKernel& k = K.g[0][ord_x[c]];
+          float* __restrict h = S.h[c].data();
+          const float* __restrict q = p + r;
+          const float w0 = k[0] * scale[c];
+          for (int64_t x = 0; x < nx; ++x) h[x] = w0 * q[x];
+          for (int t = 1; t <= r; ++t) {
+            const float w = k[t] * scale[c];
+            if (ord_x[c] == 1)
+              for (int64_t x = 0; x < nx; ++x) h[x] += w * (q[x + t] - q[x - t]);
+            else
+              for (int64_t x = 0; x < nx; ++x) h[x] += w * (q[x + t] + q[x - t]);
+          }
+        }
+        const size_t base = static_cast<size_t>(y * nx);
+        eigenvalues_of_row(S.h, nx, out1 + base, out2 + base, out3 + base);
+      }
+    }
+
+    EigenSlab view{z0, z1, S.l1.data() + static_cast<size_t>(z0 - e0) * slice,
+                   S.l2.data() + static_cast<size_t>(z0 - e0) * slice, S.l3.data() + static_cast<size_t>(z0 - e0) * slice,
+                   nullptr};
+    if (opt.gradient) {
+      ensure(S.g, static_cast<size_t>(z1 - z0) * slice);
+      const float* L = S.l1.data();
+      for (int64_t z = z0; z < z1; ++z) {
+        const int64_t zm = std::max(e0, z - 1), zp = std::min(e1 - 1, z + 1);
+        const float fz = 1.f / static_cast<float>(zp - zm);
+        const float* lz = L + static_cast<size_t>(z - e0) * slice;
+        const float* lzm = L + static_cast<size_t>(zm - e0) * slice;
+        const float* lzp = L + static_cast<size_t>(zp - e0) * slice;
+        float* g = S.g.data() + static_cast<size_t>(z - z0) * slice;
+        for (int64_t y = 0; y < ny; ++y) {
+          const int64_t ym = std::max<int64_t>(0, y - 1), yp = std::min(ny - 1, y + 1);
+          const float fy = 1.f / static_cast<float>(std::max<int64_t>(1, yp - ym));
+          for (int64_t x = 0; x < nx; ++x) {
+            const int64_t xm = std::max<int64_t>(0, x - 1), xp = std::min(nx - 1, x + 1);
+            const float fx = 1.f / static_cast<float>(std::max<int64_t>(1, xp - xm));
+            const size_t i = static_cast<size_t>(y * nx + x);
+            float dx = (lz[y * nx + xp] - lz[y * nx + xm]) * fx;
+            float dy = (lz[yp * nx + x] - lz[ym * nx + x]) * fy;
+            float dz = zp > zm ? (lzp[i] - lzm[i]) * fz : 0.f;
+            g[i] = std::sqrt(dx * dx + dy * dy + dz * dz);
+          }
+        }
+      }
+      view.g = S.g.data();
+    }
+    consumer(view);
+  });
+}
+
+EigenFields compute_eigen_fields(const Volume<float>& image, const HessianOptions& opt, const SliceProvider& input) {
+  EigenFields f{image.like<float>(), image.like<float>(), image.like<float>(), {}};
+  if (opt.gradient) f.g = image.like<float>();
+  const size_t slice = static_cast<size_t>(image.nx() * image.ny());
+  for_each_eigen_slab(image.geometry(), input ? input : slices_of(image), opt, [&](const EigenSlab& s) {
+    const size_t off = static_cast<size_t>(s.z0) * slice, n = static_cast<size_t>(s.z1 - s.z0) * slice;
+    std::copy(s.l1, s.l1 + n, f.l1.data() + off);
+    std::copy(s.l2, s.l2 + n, f.l2.data() + off);
+    std::copy(s.l3, s.l3 + n, f.l3.data() + off);
+    if (s.g) std::copy(s.g, s.g + n, f.g.data() + off);
+  });
+  return f;
+}
+
+}  // namespace stenomap

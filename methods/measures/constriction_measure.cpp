@@ -1,0 +1,46 @@
+// constriction (eq. 3.7-3.9) on every voxel: the second pass without a search space.
+#include "framework/registry/registry.h"
+#include "methods/measures/measure.h"
+#include "methods/measures/stenosis_map.h"
+
+namespace stenomap {
+
+namespace {
+
+ParamSchema constriction_params() {
+  ParamSchema s = intensity_params();
+  s.push_back(bool_param("scale_normalized", true, "multiply second derivatives by sigma^2 (mm)"));
+  s.push_back(float_param("vessel_diameter_mm", 3.5, 0.3, 60, "mm", "sigma_stenosis = d/8 unless sigma_stenosis_mm is set"));
+  for (auto& p : stenosis_pass_params(false)) s.push_back(p);
+  for (auto& p : calcium_params(false)) s.push_back(p);
+  return s;
+}
+
+class Constriction : public Measure {
+ public:
+  explicit Constriction(const ParamSet& p) : params_(StenosisMapParams::from(p)) {}
+  Volume<float> run(const Volume<float>& image, MeasureContext& ctx) const override {
+    const HessianOptions h = params_.stenosis_hessian();
+    const SliceProvider input = preprocessed_slices(image, params_.pre);
+    EigenFields local;
+    std::shared_ptr<const EigenFields> shared;
+    if (ctx.cache) shared = ctx.cache->get(image, h, params_.pre.tag(), input);
+    else local = compute_eigen_fields(image, h, input);
+    const EigenFields& f = shared ? *shared : local;
+    Volume<float> out = image.like<float>();
+    for (size_t i = 0; i < out.voxels(); ++i) out[i] = constriction(f.l1[i], f.l2[i], f.l3[i], params_.stenosis.constriction);
+    return out;
+  }
+
+ private:
+  StenosisMapParams params_;
+};
+
+}  // namespace
+
+STENOMAP_REGISTER_PLUGIN(constriction,
+                         (PluginInfo{PluginKind::Measure, "constriction",
+                                     "constriction measure M_constrict of eq. 3.7-3.9 on every voxel", constriction_params()}),
+                         MeasureFactory([](const ParamSet& p) { return std::make_unique<Constriction>(p); }));
+
+}  // namespace stenomap

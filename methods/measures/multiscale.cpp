@@ -1,0 +1,43 @@
+#include "methods/measures/multiscale.h"
+
+#include <oneapi/tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "methods/hessian/eigen_cache.h"
+
+namespace stenomap {
+
+ParamSchema multiscale_params(std::vector<double> default_sigmas) {
+  ParamSchema s{float_list_param("sigmas", std::move(default_sigmas), 0.01, 20, "mm", "Gaussian scales; the response is the maximum"),
+                float_param("truncate", 3.0, 1.0, 6.0, "sigmas", "kernel half-width in sigmas (window = 2 ceil(truncate sigma/spacing) + 1)")};
+  for (auto& p : intensity_params()) s.push_back(p);
+  return s;
+}
+
+Volume<float> max_over_scales(const Volume<float>& image, const std::vector<double>& sigmas, double truncate,
+                              const Preprocessing& pre, MeasureContext& ctx, const ScaleMeasure& measure) {
+  Volume<float> out = image.like<float>(0.f);
+  const double min_spacing = *std::min_element(image.geometry().spacing.begin(), image.geometry().spacing.end());
+  const SliceProvider input = preprocessed_slices(image, pre);
+  for (double sigma : sigmas) {
+    HessianOptions h;
+    h.sigma_mm = sigma;
+    h.window = 2 * static_cast<int>(std::ceil(truncate * sigma / min_spacing)) + 1;
+    h.scale_normalized = true;
+    h.intensity_scale = pre.intensity_scale();
+    EigenFields local;
+    std::shared_ptr<const EigenFields> shared;
+    if (ctx.cache) shared = ctx.cache->get(image, h, pre.tag(), input);
+    else local = compute_eigen_fields(image, h, input);
+    const EigenFields& f = shared ? *shared : local;
+    auto fn = measure(ScaleContext{f, sigma});
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, out.voxels(), 1 << 15), [&](const auto& r) {
+      for (size_t i = r.begin(); i != r.end(); ++i) out[i] = std::max(out[i], fn(f.l1[i], f.l2[i], f.l3[i]));
+    });
+  }
+  return out;
+}
+
+}  // namespace stenomap

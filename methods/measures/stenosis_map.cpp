@@ -1,0 +1,194 @@
+#include "methods/measures/stenosis_map.h"
+
+#include <oneapi/tbb/parallel_for.h>
+
+#include "framework/registry/registry.h"
+#include "framework/util/conventions.h"
+#include "framework/util/error.h"
+#include "framework/volume/morphology.h"
+#include "methods/measures/measure.h"
+
+namespace stenomap {
+
+ParamSchema vessel_pass_params(bool published) {
+  return {
+      float_param("vessel_diameter_mm", 3.5, 0.3, 60, "mm",
+                  "diameter of the tubes of interest; sigma_vessel = d/4, sigma_stenosis = d/8 (Table 3.2 mean 3.57)"),
+      float_param("sigma_vessel_mm", 0, 0, 20, "mm", "Gaussian scale of the tube pass; 0 = vessel_diameter_mm / 4"),
+      int_param("vessel_window", 13, 3, 41, "voxels", "odd kernel support of the tube pass (Table 3.5)"),
+      float_param("T_blob", 0.35, 0, 10, "", "eq. 3.3: R_blob < T_blob"),
+      float_param("T_sheet", 0.25, 0, 1, "", "eq. 3.3: R_sheet > T_sheet"),
+      float_param("T_noise", 0.0035, 0, 10, "", "eq. 3.3: R_noise > T_noise (in the normalised units)"),
+      float_param("T_G", 0.001, 0, 10, "per voxel", "eq. 3.3: G_lambda1 < T_G"),
+      bool_param("gradient_test", published, "apply the eigenvalue-gradient test G_lambda1 < T_G"),
+      choice_param("line_condition", published ? "published" : "cross_section", {"published", "cross_section"},
+                   "eq. 3.3 signs: published l3<=l2<=l1<0, or cross_section l3<=l2<0 (l1 free)"),
+      int_param("search_dilation", published ? 0 : 2, 0, 10, "voxels", "dilation of the line mask into the search space"),
+  };
+}
+
+ParamSchema stenosis_pass_params(bool published) {
+  return {
+      float_param("sigma_stenosis_mm", 0, 0, 20, "mm", "Gaussian scale of the constriction pass; 0 = vessel_diameter_mm / 8"),
+      int_param("stenosis_window", 9, 3, 41, "voxels", "odd kernel support of the constriction pass (Table 3.6)"),
+      float_param("alpha", 0.115, 1e-3, 10, "", "eq. 3.8 width of F_L"),
+      float_param("beta", 0.185, 1e-3, 10, "", "eq. 3.9 width of F_N"),
+      choice_param("lambda1_normalization", published ? "none" : "norm", {"none", "norm", "lambda3"},
+                   "|l1| in eq. 3.9: as printed, l1/||l||, or l1/|l3|"),
+  };
+}
+
+ParamSchema stenosis_map_params(bool published) {
+  ParamSchema s = intensity_params();
+  s.push_back(bool_param("scale_normalized", true, "multiply second derivatives by sigma^2 (mm)"));
+  for (auto& p : vessel_pass_params(published)) s.push_back(p);
+  for (auto& p : stenosis_pass_params(published)) s.push_back(p);
+  for (auto& p : calcium_params(!published)) s.push_back(p);
+  s.push_back(choice_param("output", "map", {"map", "line_mask", "search_space"}, "which volume the measure returns"));
+  return s;
+}
+
+StenosisMapParams StenosisMapParams::from(const ParamSet& p) {
+  StenosisMapParams m;
+  m.pre = Preprocessing::from(p, p.has("calcium_suppression"));
+  m.scale_normalized = p.get_bool("scale_normalized");
+  const double d = p.get_float("vessel_diameter_mm");
+  if (p.has("sigma_vessel_mm")) {
+    m.vessel.sigma_mm = p.get_float("sigma_vessel_mm") > 0 ? p.get_float("sigma_vessel_mm") : d / 4.0;
+    m.vessel.window = static_cast<int>(p.get_int("vessel_window"));
+    m.vessel.line.t_blob = static_cast<float>(p.get_float("T_blob"));
+    m.vessel.line.t_sheet = static_cast<float>(p.get_float("T_sheet"));
+    m.vessel.line.t_noise = static_cast<float>(p.get_float("T_noise"));
+    m.vessel.line.t_g = static_cast<float>(p.get_float("T_G"));
+    m.vessel.line.gradient_test = p.get_bool("gradient_test");
+    m.vessel.line.condition =
+        p.get_string("line_condition") == "published" ? LineCondition::Published : LineCondition::CrossSection;
+    m.vessel.search_dilation = static_cast<int>(p.get_int("search_dilation"));
+    if (m.vessel.window % 2 == 0) throw usage_error("vessel_window", "must be odd");
+  }
+  if (p.has("sigma_stenosis_mm")) {
+    m.stenosis.sigma_mm = p.get_float("sigma_stenosis_mm") > 0 ? p.get_float("sigma_stenosis_mm") : d / 8.0;
+    m.stenosis.window = static_cast<int>(p.get_int("stenosis_window"));
+    m.stenosis.constriction.alpha = static_cast<float>(p.get_float("alpha"));
+    m.stenosis.constriction.beta = static_cast<float>(p.get_float("beta"));
+    const std::string& n = p.get_string("lambda1_normalization");
+    m.stenosis.constriction.normalization =
+        n == "none" ? Lambda1Normalization::None : n == "norm" ? Lambda1Normalization::Norm : Lambda1Normalization::Lambda3;
+    if (m.stenosis.window % 2 == 0) throw usage_error("stenosis_window", "must be odd");
+  }
+  return m;
+}
+
+HessianOptions StenosisMapParams::vessel_hessian() const {
+  HessianOptions o;
+  o.sigma_mm = vessel.sigma_mm;
+  o.window = vessel.window;
+  o.scale_normalized = scale_normalized;
+  o.intensity_scale = pre.intensity_scale();
+  o.gradient = vessel.line.gradient_test;
+  return o;
+}
+
+HessianOptions StenosisMapParams::stenosis_hessian() const {
+  HessianOptions o;
+  o.sigma_mm = stenosis.sigma_mm;
+  o.window = stenosis.window;
+  o.scale_normalized = scale_normalized;
+  o.intensity_scale = pre.intensity_scale();
+  return o;
+}
+
+namespace {
+
+template <class Body>
+void for_each_voxel(size_t n, Body body) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1 << 15), [&](const auto& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) body(i);
+  });
+}
+
+}  // namespace
+
+StenosisMapResult compute_stenosis_map(const Volume<float>& image, const StenosisMapParams& P, EigenFieldCache* cache) {
+  StenosisMapResult out;
+  const size_t slice = static_cast<size_t>(image.nx() * image.ny());
+  Preprocessing vessel_pre = P.pre;
+  vessel_pre.suppress_calcium = false;  // calcium suppression belongs to the constriction pass
+  const HessianOptions vh = P.vessel_hessian(), sh = P.stenosis_hessian();
+  const LineThresholds line = P.vessel.line;
+  const ConstrictionParams cp = P.stenosis.constriction;
+
+  // Pass 1: tube detection -> line mask.
+  out.line_mask = image.like<uint8_t>(0);
+  uint8_t* lm = out.line_mask.data();
+  if (cache) {
+    auto f = cache->get(image, vh, vessel_pre.tag(), preprocessed_slices(image, vessel_pre));
+    const float *l1 = f->l1.data(), *l2 = f->l2.data(), *l3 = f->l3.data(), *g = vh.gradient ? f->g.data() : nullptr;
+    for_each_voxel(image.voxels(), [&](size_t i) { lm[i] = is_line(l1[i], l2[i], l3[i], g ? g[i] : 0.f, line); });
+  } else {
+    for_each_eigen_slab(image.geometry(), preprocessed_slices(image, vessel_pre), vh, [&](const EigenSlab& s) {
+      const size_t off = static_cast<size_t>(s.z0) * slice, n = static_cast<size_t>(s.z1 - s.z0) * slice;
+      for (size_t i = 0; i < n; ++i) lm[off + i] = is_line(s.l1[i], s.l2[i], s.l3[i], s.g ? s.g[i] : 0.f, line);
+    });
+  }
+
+  // Search space: the line mask dilated.
+  out.search_space = out.line_mask.clone();
+  dilate_cube(out.search_space, P.vessel.search_dilation);
+  const uint8_t* ss = out.search_space.data();
+
+  // Pass 2: constriction inside the search space.
+  out.map = image.like<float>(0.f);
+  float* map = out.map.data();
+  if (cache) {
+    auto f = cache->get(image, sh, P.pre.tag(), preprocessed_slices(image, P.pre));
+    const float *l1 = f->l1.data(), *l2 = f->l2.data(), *l3 = f->l3.data();
+    for_each_voxel(image.voxels(), [&](size_t i) { map[i] = ss[i] ? constriction(l1[i], l2[i], l3[i], cp) : 0.f; });
+  } else {
+    HessianOptions active = sh;
+    active.active = ss;  // the constriction is only needed inside the search space
+    for_each_eigen_slab(image.geometry(), preprocessed_slices(image, P.pre), active, [&](const EigenSlab& s) {
+      const size_t off = static_cast<size_t>(s.z0) * slice, n = static_cast<size_t>(s.z1 - s.z0) * slice;
+      for (size_t i = 0; i < n; ++i) map[off + i] = ss[off + i] ? constriction(s.l1[i], s.l2[i], s.l3[i], cp) : 0.f;
+    });
+  }
+  return out;
+}
+
+namespace {
+
+class StenosisMapMeasure : public Measure {
+ public:
+  explicit StenosisMapMeasure(const ParamSet& p) : params_(StenosisMapParams::from(p)), output_(p.get_string("output")) {}
+  Volume<float> run(const Volume<float>& image, MeasureContext& ctx) const override {
+    StenosisMapResult r = compute_stenosis_map(image, params_, ctx.cache);
+    if (output_ == "map") return r.map;
+    const Volume<uint8_t>& mask = output_ == "line_mask" ? r.line_mask : r.search_space;
+    Volume<float> v = image.like<float>();
+    for (size_t i = 0; i < v.voxels(); ++i) v[i] = mask[i];
+    return v;
+  }
+
+ private:
+  StenosisMapParams params_;
+  std::string output_;
+};
+
+MeasureFactory stenosis_map_factory() {
+  return [](const ParamSet& p) { return std::make_unique<StenosisMapMeasure>(p); };
+}
+
+}  // namespace
+
+STENOMAP_REGISTER_PLUGIN(stenosis_map,
+                         (PluginInfo{PluginKind::Measure, "stenosis_map",
+                                     "stenosis map, eq. 3.3-3.9, two passes, with the documented repairs (robust defaults)",
+                                     stenosis_map_params(false)}),
+                         stenosis_map_factory());
+STENOMAP_REGISTER_PLUGIN(stenosis_map_published,
+                         (PluginInfo{PluginKind::Measure, "stenosis_map_published",
+                                     "stenosis map, eq. 3.3-3.9 as literally published (no repairs)",
+                                     stenosis_map_params(true)}),
+                         stenosis_map_factory());
+
+}  // namespace stenomap
