@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "eval/optional_json.h"
 #include "framework/util/error.h"
 
 namespace stenomap::eval {
@@ -57,12 +58,12 @@ nlohmann::json Froc::to_json() const {
   for (const FrocPoint& p : points)
     pts.push_back({{"threshold", p.threshold},
                    {"fp_per_dataset", p.fp_per_dataset},
-                   {"sensitivity", p.sensitivity ? nlohmann::json(*p.sensitivity) : nlohmann::json(nullptr)},
+                   {"sensitivity", optional_json(p.sensitivity)},
                    {"false_positives", p.false_positives},
                    {"truth_detected", p.truth_detected},
                    {"truth_total", p.truth_total},
                    {"datasets", p.datasets}});
-  return {{"points", pts}, {"fp_limit", fp_limit}, {"area", area ? nlohmann::json(*area) : nlohmann::json(nullptr)}};
+  return {{"points", pts}, {"fp_limit", fp_limit}, {"area", optional_json(area)}};
 }
 
 }  // namespace stenomap::eval

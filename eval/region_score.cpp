@@ -11,7 +11,7 @@ RegionScore score_regions(const Detection& detection, const RegionTruth& truth) 
   RegionScore s;
   s.threshold = detection.options.threshold;
   s.dropped_small = detection.dropped_small;
-  for (const DetectedRegion& r : detection.regions) s.detected.push_back({r, {}});
+  for (const DetectedRegion& r : detection.regions) s.detected.push_back({r, {}, {}});
   for (size_t k = 0; k < truth.regions().size(); ++k) {
     ScoredTruth t{static_cast<int>(k) + 1, truth.regions()[k], {}};
     for (int d : truth.touching(k, detection)) {
@@ -31,7 +31,6 @@ RegionScore score_regions(const Detection& detection, const RegionTruth& truth) 
 }
 
 RegionScore score_regions(const Volume<float>& map, const Volume<uint8_t>& truth, const RegionScoreOptions& o) {
-  require_same_grid(map.geometry(), "the map", truth.geometry(), "the truth");
   return score_regions(detect_regions(map, o.detection),
                        RegionTruth(truth, o.tolerance_mm, o.truth_regions, o.detection.connectivity));
 }

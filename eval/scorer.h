@@ -14,7 +14,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "eval/region_score.h"
 #include "eval/segment_grades.h"
+#include "eval/segment_score.h"
 #include "framework/registry/parameter.h"
 #include "framework/volume/volume.h"
 
@@ -43,5 +45,10 @@ class Scorer {
 };
 
 using ScorerFactory = std::function<std::unique_ptr<Scorer>(const ParamSet& params)>;
+
+// The options a `regions` / `segments` parameter set stands for (a usage error for a
+// connectivity other than 6, 18 or 26).
+RegionScoreOptions region_score_options(const ParamSet& regions_params);
+SegmentScoreOptions segment_score_options(const ParamSet& segments_params);
 
 }  // namespace stenomap::eval

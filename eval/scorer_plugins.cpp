@@ -1,10 +1,7 @@
 // The `regions` (eq. 3.15) and `segments` (eq. 3.16-3.17) scorer plugins.
-#include <fmt/format.h>
-
 #include "eval/grid_check.h"
-#include "eval/region_score.h"
+#include "eval/optional_json.h"
 #include "eval/scorer.h"
-#include "eval/segment_score.h"
 #include "framework/registry/registry.h"
 #include "framework/util/error.h"
 
@@ -24,17 +21,26 @@ DetectionOptions detection_options(const ParamSet& p) {
   return {p.get_float("threshold"), connectivity_from_int(p.get_int("connectivity")), p.get_int("min_size")};
 }
 
+}  // namespace
+
+RegionScoreOptions region_score_options(const ParamSet& p) {
+  return {detection_options(p), p.get_float("tolerance_mm"), truth_region_mode_from_string(p.get_string("truth_regions"))};
+}
+
+SegmentScoreOptions segment_score_options(const ParamSet& p) {
+  return {detection_options(p), segment_assignment_from_string(p.get_string("assign")), p.get_float("tolerance_mm")};
+}
+
+namespace {
+
 const Volume<float>& require_map(const ScoreInput& in) {
   if (!in.map) throw usage_error("scoring", "no map to score");
   return *in.map;
 }
 
-nlohmann::json nullable(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
-
 class RegionScorer : public Scorer {
  public:
-  explicit RegionScorer(const ParamSet& p)
-      : options_{detection_options(p), p.get_float("tolerance_mm"), truth_region_mode_from_string(p.get_string("truth_regions"))} {}
+  explicit RegionScorer(const ParamSet& p) : options_(region_score_options(p)) {}
 
   Score score(const ScoreInput& in) const override {
     const Volume<float>& map = require_map(in);
@@ -56,8 +62,7 @@ class RegionScorer : public Scorer {
 
 class SegmentScorer : public Scorer {
  public:
-  explicit SegmentScorer(const ParamSet& p)
-      : options_{detection_options(p), segment_assignment_from_string(p.get_string("assign")), p.get_float("tolerance_mm")} {}
+  explicit SegmentScorer(const ParamSet& p) : options_(segment_score_options(p)) {}
 
   Score score(const ScoreInput& in) const override {
     const Volume<float>& map = require_map(in);
@@ -69,8 +74,8 @@ class SegmentScorer : public Scorer {
              {"FP", s.fp},
              {"FN", s.fn},
              {"TN", s.tn},
-             {"sensitivity", nullable(s.sensitivity())},
-             {"ppv", nullable(s.ppv())}},
+             {"sensitivity", optional_json(s.sensitivity())},
+             {"ppv", optional_json(s.ppv())}},
             s.to_json()};
   }
 

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "eval/grid_check.h"
+#include "eval/optional_json.h"
 #include "eval/physical_ball.h"
 #include "framework/util/error.h"
 
@@ -29,8 +30,6 @@ std::optional<double> ratio(int64_t num, int64_t den) {
   if (den == 0) return std::nullopt;
   return static_cast<double>(num) / static_cast<double>(den);
 }
-
-nlohmann::json or_null(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
 
 // The segment holding a region's peak voxel, else the nearest labelled voxel within the
 // tolerance ball (sorted by distance), else 0.
@@ -103,7 +102,6 @@ SegmentScore score_segments(const Detection& d, const Volume<uint16_t>& seg, con
 
 SegmentScore score_segments(const Volume<float>& map, const Volume<uint16_t>& seg, const SegmentGrades& grades,
                             const SegmentScoreOptions& o) {
-  require_same_grid(map.geometry(), "the map", seg.geometry(), "the segments");
   return score_segments(detect_regions(map, o.detection), seg, grades, o);
 }
 
@@ -126,9 +124,9 @@ nlohmann::json SegmentScore::to_json() const {
           {"FP", fp},
           {"FN", fn},
           {"TN", tn},
-          {"sensitivity", or_null(sensitivity())},
-          {"ppv", or_null(ppv())},
-          {"specificity", or_null(specificity())},
+          {"sensitivity", optional_json(sensitivity())},
+          {"ppv", optional_json(ppv())},
+          {"specificity", optional_json(specificity())},
           {"regions_outside_segments", regions_outside_segments},
           {"unscored_segments", unscored_segments},
           {"segments", list}};

@@ -6,11 +6,9 @@
 #include <optional>
 
 #include "eval/froc.h"
-#include "eval/grid_check.h"
 #include "eval/scorer.h"
-#include "eval/unit_map.h"
+#include "eval/input_files.h"
 #include "framework/cli/command.h"
-#include "framework/io/image_io.h"
 #include "framework/registry/registry.h"
 #include "framework/util/error.h"
 #include "framework/util/results.h"
@@ -50,13 +48,11 @@ std::unique_ptr<eval::Scorer> make_scorer(const std::string& name, const ParamSe
   return Registry::instance().factory<eval::ScorerFactory>(PluginKind::Scorer, name)(p);
 }
 
-eval::Froc single_dataset_froc(const ScoreOptions& o, const ParamSet& p, const Volume<float>& map,
+eval::Froc single_dataset_froc(const ScoreOptions& o, const ParamSet& region_params, const Volume<float>& map,
                                const Volume<uint8_t>& truth) {
-  eval::DetectionOptions base{p.get_float("threshold"), eval::connectivity_from_int(p.get_int("connectivity")),
-                              p.get_int("min_size")};
-  eval::RegionTruth prepared(truth, p.get_float("tolerance_mm"), eval::truth_region_mode_from_string(p.get_string("truth_regions")),
-                             base.connectivity);
-  return eval::compute_froc({{&map, &prepared}}, o.froc_thresholds, base, o.froc_fp_limit);
+  const eval::RegionScoreOptions r = eval::region_score_options(region_params);
+  const eval::RegionTruth prepared(truth, r.tolerance_mm, r.truth_regions, r.detection.connectivity);
+  return eval::compute_froc({{&map, &prepared}}, o.froc_thresholds, r.detection, o.froc_fp_limit);
 }
 
 void print_summary(const nlohmann::json& r) {
@@ -89,8 +85,7 @@ int run_score(const ScoreOptions& o) {
   nlohmann::json result{{"inputs", {{"map", o.map}}}}, config{{"command", "score"}};
   Volume<uint8_t> truth;
   if (!o.truth.empty()) {
-    truth = read_volume<uint8_t>(o.truth);
-    eval::require_same_grid(map.geometry(), o.map, truth.geometry(), o.truth);
+    truth = eval::read_labels<uint8_t>(o.truth);
     in.truth = &truth;
     in.truth_name = o.truth;
     eval::Score s = region_scorer->score(in);
@@ -102,8 +97,7 @@ int run_score(const ScoreOptions& o) {
   Volume<uint16_t> segments;
   eval::SegmentGrades grades;
   if (!o.segments.empty()) {
-    segments = read_volume<uint16_t>(o.segments);
-    eval::require_same_grid(map.geometry(), o.map, segments.geometry(), o.segments);
+    segments = eval::read_labels<uint16_t>(o.segments);
     grades = eval::read_segment_grades(o.grades);
     in.segments = &segments;
     in.segments_name = o.segments;

@@ -95,6 +95,11 @@ TEST_CASE("stenomap score reads an 8-bit map as [0,1]", "[eval][cli]") {
 TEST_CASE("stenomap score errors are one line naming the input, with no output written", "[eval][cli]") {
   ScoreFiles f;
   write_volume(Volume<uint8_t>(test::grid(40, 12, 11, {0.5, 0.5, 0.8}), 0), f.dir / "other_grid.mha");
+  {
+    Volume<uint16_t> wide(test::grid(40, 12, 10, {0.5, 0.5, 0.8}), 0);
+    wide(1, 1, 1) = 300;  // does not fit a uint8 truth label
+    write_volume(wide, f.dir / "label300.mha");
+  }
   test::write_file(f.dir / "bad_grades.json", R"({"segments": [{"id": 3, "reference_grade": "high"}]})");
   struct Case {
     std::string args;
@@ -108,6 +113,7 @@ TEST_CASE("stenomap score errors are one line naming the input, with no output w
       {f.map + " --truth " + f.truth + " --connectivity 10", 2, {"connectivity", "6, 18 or 26"}},
       {f.map + " --truth " + f.truth + " --threshold 1.5", 2, {"--threshold"}},
       {f.map + " --truth " + (f.dir / "missing.mha"), 1, {"missing.mha"}},
+      {f.map + " --truth " + (f.dir / "label300.mha"), 1, {"label300.mha", "holds 300", "0..255"}},
       {f.map + " --segments " + f.segments + " --grades " + (f.dir / "bad_grades.json"), 1,
        {"bad_grades.json", "reference_grade"}},
   };
