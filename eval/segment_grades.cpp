@@ -44,12 +44,16 @@ SegmentGrades parse_segment_grades(const nlohmann::json& doc, const std::string&
     for (size_t i = 0; i < list.size(); ++i) {
       const std::string where = fmt::format("segments[{}]", i);
       const auto& e = list[i];
-      if (!e.is_object() || !e.contains("id") || !e.contains("reference_grade"))
+      if (!e.is_object() || !e.contains("id"))
         throw runtime_error(source, where + ": expected an object with 'id' and 'reference_grade'");
-      SegmentGrade s{segment_id(e["id"], source, where + ".id"), "", grade(e["reference_grade"], source, where + ".reference_grade")};
+      const char* key = e.contains("reference_grade") ? "reference_grade" : "reference_grade_percent";
+      if (!e.contains(key)) continue;  // an ungraded segment is not scored
+      SegmentGrade s{segment_id(e["id"], source, where + ".id"), "", grade(e[key], source, where + "." + key)};
       if (e.contains("name") && e["name"].is_string()) s.name = e["name"].get<std::string>();
       g.segments.push_back(s);
     }
+    if (g.segments.empty() && !list.empty())
+      throw runtime_error(source, "no entry of 'segments' has a 'reference_grade' (or 'reference_grade_percent')");
   } else if (doc.is_object()) {
     for (const auto& [key, value] : doc.items())
       g.segments.push_back({segment_id(nlohmann::json(key), source, "key '" + key + "'"), "", grade(value, source, "'" + key + "'")});

@@ -1,9 +1,12 @@
 #pragma once
 // Reference stenosis grades per coronary segment (percent diameter reduction), read
 // from JSON in either form:
-//   {"segments": [{"id": 3, "name": "pLAD", "reference_grade": 70}, ...]}   (the phantom format)
+//   {"segments": [{"id": 3, "name": "pLAD", "reference_grade": 70}, ...]}   (the phantom format;
+//                 "reference_grade_percent" is accepted for "reference_grade", other keys ignored)
 //   {"3": 70, "5": 20}                                                    (segment id -> grade)
-// Ids are positive integers (the values of the segments volume), grades in [0, 100].
+// Ids are positive integers (the values of the segments volume), grades in [0, 100]. A
+// "segments" entry without a grade is an ungraded segment (not scored); a list with no
+// grade at all is an error.
 #include <string>
 #include <vector>
 

@@ -127,19 +127,19 @@ Command score_command(CLI::App& parent) {
   auto* app = parent.add_subcommand("score", "Score a [0,1] map against truth regions (E_FP, E_FN) and segment grades (sensitivity, PPV)");
   set_example(app, "stenomap score map.mha --truth truth.mha --segments segments.mha --grades grades.json --json score.json");
   auto o = std::make_shared<ScoreOptions>();
-  app->add_option("map", o->map, "Map to score (float in [0,1], or 8-bit 0..255)")->required();
-  app->add_option("--truth", o->truth, "Truth label volume (0 = background, 1..n = regions)");
-  app->add_option("--segments", o->segments, "Segment label volume (0 = none, id = segment)");
-  app->add_option("--grades", o->grades, "Reference grades JSON: {\"segments\": [{\"id\", \"name\", \"reference_grade\"}]} or {id: grade}");
-  app->add_option("--threshold", o->threshold, "Detection threshold: a voxel is detected when map > T (default 0.5)");
-  app->add_option("--connectivity", o->connectivity, "Region connectivity: 6, 18 or 26 (default 26)");
-  app->add_option("--min-size", o->min_size, "Drop detected regions smaller than this many voxels (default 1)");
-  app->add_option("--tolerance-mm", o->tolerance_mm, "A detection within this distance touches a truth region or segment (default 0)");
-  app->add_option("--truth-regions", o->truth_regions, "labels (one region per label value, default) or components");
-  app->add_option("--assign", o->assign, "A region lies in the segment of its peak voxel (peak, default) or in every segment it covers (any)");
-  app->add_option("--froc", o->froc_thresholds, "Also compute a FROC over these thresholds (comma separated)")->delimiter(',');
-  app->add_option("--froc-fp-limit", o->froc_fp_limit, "FROC area up to this many false positives per dataset")->capture_default_str();
-  app->add_option("--json", o->json, "Write the full result with provenance to this JSON file");
+  app->add_option("map", o->map, "Map to score (float in [0,1], or 8-bit 0..255)")->required()->type_name("MAP");
+  app->add_option("--truth", o->truth, "Truth label volume (0 = background, 1..n = regions)")->type_name("FILE");
+  app->add_option("--segments", o->segments, "Segment label volume (0 = none, id = segment)")->type_name("FILE");
+  app->add_option("--grades", o->grades, "Reference grades JSON: {\"segments\": [{\"id\", \"reference_grade\"}]} (the phantom JSON) or {id: grade}")->type_name("JSON");
+  app->add_option("--threshold", o->threshold, "Detection threshold: a voxel is detected when map > T (default 0.5)")->type_name("T");
+  app->add_option("--connectivity", o->connectivity, "Region connectivity: 6, 18 or 26 (default 26)")->type_name("6|18|26");
+  app->add_option("--min-size", o->min_size, "Drop detected regions smaller than this many voxels (default 1)")->type_name("N");
+  app->add_option("--tolerance-mm", o->tolerance_mm, "A detection within this distance touches a truth region or segment (default 0)")->type_name("MM");
+  app->add_option("--truth-regions", o->truth_regions, "labels (one region per label value, default) or components")->type_name("labels|components");
+  app->add_option("--assign", o->assign, "A region lies in the segment of its peak voxel (peak, default) or in every segment it covers (any)")->type_name("peak|any");
+  app->add_option("--froc", o->froc_thresholds, "Also compute a FROC over these thresholds (comma separated)")->delimiter(',')->type_name("T1,T2,...");
+  app->add_option("--froc-fp-limit", o->froc_fp_limit, "FROC area up to this many false positives per dataset")->capture_default_str()->type_name("F");
+  app->add_option("--json", o->json, "Write the full result with provenance to this JSON file")->type_name("FILE");
   return {app, [o] { return run_score(*o); }};
 }
 

@@ -110,11 +110,16 @@ TEST_CASE("detections in ungraded segments are reported, not counted", "[eval][s
   CHECK(r.unscored_segments == std::vector<int>{4});
 }
 
-TEST_CASE("grades are read in the phantom format and as an id-to-grade map", "[eval][segments]") {
+TEST_CASE("grades are read in the phantom formats and as an id-to-grade map", "[eval][segments]") {
   SegmentGrades a = grades();
   REQUIRE(a.segments.size() == 5);
   CHECK(a.segments[0].name == "pLAD");
   CHECK(a.segments[2].grade == 50);
+  SegmentGrades phantom = parse_segment_grades(nlohmann::json::parse(R"({"grid": {}, "segments": [
+      {"id": 6, "name": "pLAD", "vessel": "LAD", "reference_grade_percent": 72.5}, {"id": 9, "name": "D1"}]})"),
+                                               "phantom.json");
+  REQUIRE(phantom.segments.size() == 1);  // D1 has no grade: not scored
+  CHECK(phantom.segments[0].grade == 72.5);
   SegmentGrades b = parse_segment_grades(nlohmann::json::parse(R"({"7": 30, "3": 90})"), "g.json");
   REQUIRE(b.segments.size() == 2);
   CHECK(b.segments[0].id == 3);  // sorted by id
@@ -130,7 +135,8 @@ TEST_CASE("bad grades name the file and the entry", "[eval][segments]") {
     }
     return std::string("accepted");
   };
-  CHECK_THAT(message(R"({"segments": [{"id": 3}]})"), Catch::Contains("grades.json") && Catch::Contains("segments[0]"));
+  CHECK_THAT(message(R"({"segments": [{"id": 3}]})"), Catch::Contains("grades.json") && Catch::Contains("no entry"));
+  CHECK_THAT(message(R"({"segments": [{"name": "pLAD", "reference_grade": 50}]})"), Catch::Contains("segments[0]"));
   CHECK_THAT(message(R"({"segments": [{"id": 3, "reference_grade": 150}]})"), Catch::Contains("reference_grade"));
   CHECK_THAT(message(R"({"segments": [{"id": 0, "reference_grade": 50}]})"), Catch::Contains("segments[0].id"));
   CHECK_THAT(message(R"({"x": 50})"), Catch::Contains("key 'x'"));
