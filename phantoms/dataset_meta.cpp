@@ -41,6 +41,7 @@ nlohmann::json describe_stenosis(const Scene& scene, const SceneSampler& sampler
   for (const auto& seg : tube.segments)
     if (seg.id == s.segment) segment_name = seg.name;
   const auto index = scene.grid.to_index({s.position.x(), s.position.y(), s.position.z()});
+  const double reference_radius = tube.radius_start + st.at * (tube.radius_end - tube.radius_start);
   return {{"label", sampler.labels()[k]},
           {"vessel", st.vessel},
           {"segment", s.segment},
@@ -56,8 +57,8 @@ nlohmann::json describe_stenosis(const Scene& scene, const SceneSampler& sampler
           {"centre_mm", rounded(s.position, 3)},
           {"centre_voxel", rounded(Vec3(index[0], index[1], index[2]), 3)},
           {"direction", rounded(s.tangent, 4)},
-          {"reference_diameter_mm", round_to(2 * s.outer_radius, 3)},
-          {"lumen_diameter_mm", round_to(2 * s.outer_radius * (1 - st.obstruction), 3)}};
+          {"reference_diameter_mm", round_to(2 * reference_radius, 3)},
+          {"lumen_diameter_mm", round_to(2 * reference_radius * (1 - st.obstruction), 3)}};
 }
 
 }  // namespace

@@ -53,6 +53,8 @@ PhantomDataset rasterize_scene(const Scene& scene, uint64_t seed) {
         const PointSample c = sampler.at(to_physical(x, y, z));
         float hu = c.hu;
         bool lumen = c.vessel_lumen;
+        uint8_t truth = c.truth;
+        uint16_t segment = c.segment;
         if (k > 1 && c.boundary_mm < band) {  // partial volume: mean over k^3 sub-voxel points
           double sum = 0;
           int inside = 0;
@@ -63,6 +65,10 @@ PhantomDataset rasterize_scene(const Scene& scene, uint64_t seed) {
                     sampler.at(to_physical(x + (e + 0.5) / k - 0.5, y + (b + 0.5) / k - 0.5, z + (a + 0.5) / k - 0.5));
                 sum += s.hu;
                 inside += s.vessel_lumen;
+                if (s.vessel_lumen && segment == 0) {  // centre outside: label from the lumen part
+                  segment = s.segment;
+                  truth = s.truth;
+                }
               }
           hu = static_cast<float>(sum / (k * k * k));
           lumen = 2 * inside >= k * k * k;
@@ -70,8 +76,8 @@ PhantomDataset rasterize_scene(const Scene& scene, uint64_t seed) {
         const size_t i = d.image.index(x, y, z);
         d.image[i] = hu;
         d.vessel[i] = lumen;
-        d.truth[i] = c.truth;
-        d.segments[i] = c.segment;
+        d.truth[i] = truth;
+        d.segments[i] = segment;
         if (c.plaque_of >= 0) {
           plaque_voxels[c.plaque_of]++;
           if (c.calcium) calcium_voxels[c.plaque_of]++;

@@ -179,7 +179,10 @@ class SpecParser {
     if (n["radius_mm"]) std::tie(t.radius_start, t.radius_end) = as_tuple(r_.pair(n["radius_mm"], "radius_mm", 0.1));
     if (n["lumen_hu"]) std::tie(t.hu_start, t.hu_end) = as_tuple(r_.pair(n["lumen_hu"], "lumen_hu", -1024));
     if (of_interest) {
-      t.segments = segments(n, t.name, static_cast<int>(std::count_if(s.tubes.begin(), s.tubes.end(), [](const Tube& o) { return o.of_interest; })) + 1);
+      int next_id = 1;  // default segment id: one above every id so far
+      for (const auto& o : s.tubes)
+        for (const auto& seg : o.segments) next_id = std::max(next_id, seg.id + 1);
+      t.segments = segments(n, t.name, next_id);
       check_inside(n["centreline"], s.grid, t);
     }
     s.tubes.push_back(std::move(t));

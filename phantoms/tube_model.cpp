@@ -58,7 +58,7 @@ TubeModel::TubeModel(const Scene& scene, size_t tube_index, const std::vector<ui
     Sample& s = samples_[i];
     s.position = tube.centreline[i];
     s.tangent = frames[i].t;
-    s.s_mm = i * kCentrelineStep;
+    s.s_mm = samples_.size() > 1 ? length * i / (samples_.size() - 1) : 0;  // uniform resampling
     const double f = length > 0 ? std::min(1.0, s.s_mm / length) : 0;
     s.outer_radius = tube.radius_start + f * (tube.radius_end - tube.radius_start);
     s.lumen_radius = s.outer_radius;

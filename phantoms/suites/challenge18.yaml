@@ -39,7 +39,7 @@ datasets:
       - {vessel: LAD, segment: 8, at: 0.35, obstruction: 0.65, length_mm: 5, plaque: noncalcified, eccentricity: 0.2, profile: gaussian}
   - name: challenge18_06
     template: right_coronary
-    spacing: [0.32, 0.32, 0.40]
+    spacing: [0.32, 0.32, 0.45]
     imaging: {noise_hu: 20, blur_mm: 0.35}
     stenoses:
       - {vessel: RCA, segment: 2, at: 0.5, obstruction: 0.85, length_mm: 6, plaque: calcified, eccentricity: 0.4}

@@ -30,7 +30,7 @@ datasets:
       - {vessel: LAD, segment: 8, at: 0.3, obstruction: 0.5, length_mm: 4, plaque: noncalcified, profile: flat}
   - name: test9_05
     template: right_coronary
-    spacing: [0.33, 0.33, 0.40]
+    spacing: [0.33, 0.33, 0.45]
     imaging: {noise_hu: 20}
     stenoses:
       - {vessel: RCA, segment: 2, at: 0.5, obstruction: 0.6, length_mm: 7, plaque: mixed, eccentricity: 0.5, angle_deg: 90}

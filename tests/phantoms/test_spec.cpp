@@ -1,0 +1,121 @@
+// Spec files: what they can say (helices, splines, bifurcations, tubes, blobs, a heart)
+// and clear file:line errors for what they must not.
+#include <catch2/catch.hpp>
+
+#include <queue>
+#include <set>
+
+#include "framework/util/error.h"
+#include "phantoms/phantom.h"
+#include "phantoms/spec.h"
+#include "tests/support.h"
+
+using namespace stenomap;
+
+namespace {
+
+// The message of the usage error parse_spec throws for `text`.
+std::string spec_error(const std::string& text) {
+  try {
+    phantoms::parse_spec(text, "bad.yaml", 1);
+  } catch (const Error& e) {
+    CHECK(e.kind() == ErrorKind::Usage);
+    return e.what();
+  }
+  FAIL("no error for:\n" << text);
+  return "";
+}
+
+const std::string kGrid = "name: t\nsize: [60, 60, 40]\nspacing: [0.4, 0.4, 0.5]\n";
+
+// Connected components (26-neighbourhood) of a mask.
+int components(const Volume<uint8_t>& m) {
+  std::vector<uint8_t> seen(m.voxels(), 0);
+  int count = 0;
+  for (size_t start = 0; start < m.voxels(); ++start) {
+    if (!m[start] || seen[start]) continue;
+    ++count;
+    std::queue<size_t> q;
+    q.push(start);
+    seen[start] = 1;
+    while (!q.empty()) {
+      const size_t i = q.front();
+      q.pop();
+      const int64_t x = i % m.nx(), y = (i / m.nx()) % m.ny(), z = i / (m.nx() * m.ny());
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            if (!m.inside(x + dx, y + dy, z + dz)) continue;
+            const size_t j = m.index(x + dx, y + dy, z + dz);
+            if (m[j] && !seen[j]) seen[j] = 1, q.push(j);
+          }
+    }
+  }
+  return count;
+}
+
+}  // namespace
+
+TEST_CASE("a spec error names the file, line and column and what was expected", "[phantoms][spec]") {
+  CHECK_THAT(spec_error(kGrid + "colour: red\n"), Catch::Contains("bad.yaml:4:1") && Catch::Contains("unknown key 'colour'"));
+  CHECK_THAT(spec_error(kGrid + "imaging: {nosie_hu: 3}\n"), Catch::Contains("did you mean 'noise_hu'"));
+  const std::string vessel = kGrid + "vessels:\n  - name: v\n    centreline: {type: straight, from: [5, 12, 0], to: [5, 12, 19]}\n";
+  CHECK_THAT(spec_error(vessel + "stenoses:\n  - {vessel: v, obstruction: 1.3}\n"),
+             Catch::Contains("bad.yaml:8:30") && Catch::Contains("'obstruction' must be in [0, 1], got 1.3"));
+  CHECK_THAT(spec_error(vessel + "stenoses:\n  - {vessel: w, obstruction: 0.5}\n"), Catch::Contains("unknown vessel 'w'"));
+  CHECK_THAT(spec_error(vessel + "stenoses:\n  - {vessel: v, obstruction: 0.5, at: 0.02, length_mm: 6}\n"),
+             Catch::Contains("does not fit"));
+  CHECK_THAT(spec_error(kGrid + "vessels:\n  - name: v\n    centreline: {type: straight, from: [5, 12, 0], to: [5, 40, 10]}\n"),
+             Catch::Contains("bad.yaml:6:17") && Catch::Contains("leaves the volume"));
+  CHECK_THAT(spec_error("name: t\ntemplate: left_coronary\nsize: [10, 10, 10]\n"), Catch::Contains("fixed by the template"));
+  CHECK_THAT(spec_error("name: t\ntemplate: left_coronery\n"), Catch::Contains("must be one of left_coronary"));
+  CHECK_THAT(spec_error(kGrid + "plaque: {calcium_hu: 100}\n"), Catch::Contains("calcium_hu"));
+  CHECK_THAT(spec_error("name: t\nsize: [10, 10\n"), Catch::Contains("bad.yaml:"));
+  CHECK_THAT(spec_error("datasets:\n  - " + std::string("name: a\n    size: [5, 5, 5]\n  - name: a\n    size: [5, 5, 5]\n")),
+             Catch::Contains("two datasets are named 'a'"));
+}
+
+TEST_CASE("a spec can give helices, splines, a bifurcation, a neighbour tube, blobs and a heart shell", "[phantoms][spec]") {
+  test::TempDir t;
+  test::write_file(t / "tree.yaml", R"(name: tree
+size: [100, 100, 80]
+spacing: [0.35, 0.35, 0.45]
+heart: {centre: [17.5, 80, 18], radius_mm: 50, wall_mm: 10}
+blobs:
+  - {name: chamber, centre: [28, 8, 28], radius_mm: [5, 4, 4], hu: 380}
+tubes:
+  - name: aorta
+    centreline: {type: straight, from: [-5, -5, 0], to: [-5, -5, 36]}
+    radius_mm: 13
+    lumen_hu: 430
+vessels:
+  - name: trunk
+    centreline: {type: spline, points: [[6, 6, 30], [12, 14, 24], [17, 18, 16]]}
+    radius_mm: [2.0, 1.7]
+    segments: [{id: 5, name: trunk proximal, to: 0.5}, {id: 6, name: trunk distal}]
+  - name: branch
+    parent: trunk
+    centreline: {type: helix, axis: [0, 0, -1], radius_mm: 4, pitch_mm: 6, turns: 1.2}
+    radius_mm: [1.5, 1.2]
+  - name: side
+    parent: trunk
+    parent_at: 0.4
+    centreline: {type: tortuous, to: [30, 14, 10], amplitude_mm: 0.8}
+    radius_mm: 1.1
+stenoses:
+  - {vessel: trunk, segment: 6, at: 0.5, obstruction: 0.7, length_mm: 3, plaque: calcified}
+  - {vessel: branch, at: 0.5, obstruction: 0.3, length_mm: 4, eccentricity: 0.5}
+)");
+  const auto d = generate_phantoms(t / "tree.yaml", 1).front();
+  CHECK(components(d.vessel) == 1);  // the branches leave the trunk's lumen
+  std::set<int> ids(d.segments.begin(), d.segments.end());
+  CHECK(ids == std::set<int>{0, 5, 6, 7, 8});  // named trunk segments, default ids for the branches
+  CHECK(d.meta["stenoses"][0]["segment"] == 6);
+  CHECK(d.meta["stenoses"][0]["label"] == 1);
+  CHECK(d.meta["stenoses"][1]["label"] == 0);
+  CHECK(d.meta["vessels"].size() == 4);
+  CHECK(d.meta["vessels"][0]["of_interest"] == false);
+  // The aorta is bright but not in the vessel mask.
+  CHECK(d.image(0, 0, 40) > 300);
+  CHECK(d.vessel(0, 0, 40) == 0);
+}
