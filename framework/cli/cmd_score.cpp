@@ -55,6 +55,9 @@ eval::Froc single_dataset_froc(const ScoreOptions& o, const ParamSet& region_par
   return eval::compute_froc({{&map, &prepared}}, o.froc_thresholds, r.detection, o.froc_fp_limit);
 }
 
+// A ratio with three decimals, or "undefined" for null (0/0).
+std::string ratio_text(const nlohmann::json& v) { return v.is_null() ? "undefined" : fmt::format("{:.3f}", v.get<double>()); }
+
 void print_summary(const nlohmann::json& r) {
   if (r.contains("regions"))
     fmt::print("regions:  threshold {:g}  E_FP {}  E_FN {}  ({} detected, {} of {} truth regions found)\n",
@@ -62,11 +65,11 @@ void print_summary(const nlohmann::json& r) {
                r["detected_count"].get<int64_t>(), r["truth_detected"].get<int64_t>(), r["truth_count"].get<int64_t>());
   if (r.contains("segments"))
     fmt::print("segments: TP {}  FP {}  FN {}  TN {}  sensitivity {}  ppv {}\n", r["TP"].get<int64_t>(),
-               r["FP"].get<int64_t>(), r["FN"].get<int64_t>(), r["TN"].get<int64_t>(), r["sensitivity"].dump(),
-               r["ppv"].dump());
+               r["FP"].get<int64_t>(), r["FN"].get<int64_t>(), r["TN"].get<int64_t>(), ratio_text(r["sensitivity"]),
+               ratio_text(r["ppv"]));
   if (r.contains("froc"))
     fmt::print("FROC:     {} thresholds, area up to {:g} FP per dataset: {}\n", r["froc"]["points"].size(),
-               r["froc"]["fp_limit"].get<double>(), r["froc"]["area"].dump());
+               r["froc"]["fp_limit"].get<double>(), ratio_text(r["froc"]["area"]));
 }
 
 int run_score(const ScoreOptions& o) {

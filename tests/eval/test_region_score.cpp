@@ -1,5 +1,6 @@
 // Region scoring, eq. (3.15), on hand-built volumes with known answers.
 #include <catch2/catch.hpp>
+#include <oneapi/tbb/global_control.h>
 
 #include <cmath>
 #include <limits>
@@ -251,4 +252,20 @@ TEST_CASE("a truth on another grid than the map is refused", "[eval][regions]") 
   Volume<float> map(test::grid(10, 10, 10), 0.f);
   Volume<uint8_t> truth(test::grid(10, 10, 11), 0);
   CHECK_THROWS_AS(score_regions(map, truth, with()), Error);
+}
+
+TEST_CASE("region scores are the same with one thread and with several", "[eval][regions]") {
+  const Geometry g = test::grid(30, 28, 40, {0.4, 0.4, 0.6});
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(0, 1);
+  Scene s(g);
+  for (auto& v : s.map) v = u(rng) * u(rng) * u(rng);
+  for (uint8_t label = 1; label <= 5; ++label) fill_box<uint8_t>(s.truth, {4 * label, 5, 6 * label}, {4 * label + 2, 9, 6 * label + 3}, label);
+  auto score = [&](size_t threads) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    return score_regions(s.map, s.truth, with(0.2, Connectivity::Edge, 2, 0.8)).to_json();
+  };
+  const nlohmann::json one = score(1);
+  CHECK(one["detected_count"].get<int>() > 10);
+  CHECK(score(4) == one);
 }
