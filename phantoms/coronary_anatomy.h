@@ -3,9 +3,9 @@
 // myocardium at ~100 HU around blood at ~380 HU) in epicardial fat (-100 HU), an
 // aorta-like tube (28 mm across, ~430 HU) from which the left main and the right
 // coronary leave, chamber-like blobs (left atrial appendage, right atrium) near the
-// vessels, and the LM/LAD/D1/LCX/RCA tree running in the fat 1.2 mm above the
+// vessels, and the LM/LAD/D1/D2/LCX/OM1/RCA tree running in the fat 1.2 mm above the
 // epicardium, tapering distally (Table 3.2 diameters) with a lumen HU gradient.
-// Segments use SCCT numbers: 1-3 RCA, 5 LM, 6-8 LAD, 9 D1, 11 and 13 LCX.
+// Segments use SCCT numbers: 1-3 RCA, 5 LM, 6-8 LAD, 9 D1, 10 D2, 11 and 13 LCX, 12 OM1.
 //
 // A view crops the field of view: left (LM, LAD, LCX), right (RCA) or the whole tree;
 // vessels leaving the view are cut at its border, as in a cropped scan.

@@ -1,4 +1,4 @@
-// coronary_tree: the whole LM/LAD/D1/LCX/RCA tree of coronary_anatomy.h with five
+// coronary_tree: the whole LM/LAD/D1/D2/LCX/OM1/RCA tree of coronary_anatomy.h with five
 // stenoses of the three plaque types, three of them significant.
 #include <fmt/format.h>
 
@@ -62,7 +62,7 @@ const ParamSchema kParams =
 
 STENOMAP_REGISTER_PLUGIN(coronary_tree,
                          (PluginInfo{PluginKind::Phantom, "coronary_tree",
-                                     "LM/LAD/D1/LCX/RCA tree on a heart, aorta and chambers; 5 stenoses of 3 plaque types", kParams}),
+                                     "LM/LAD/LCX/RCA tree with side branches on a heart, aorta, chambers; 5 stenoses, 3 plaque types", kParams}),
                          PhantomFactory([](const ParamSet& p, uint64_t seed) {
                            return std::vector<PhantomDataset>{rasterize_scene(coronary_tree(p, seed), seed)};
                          }));

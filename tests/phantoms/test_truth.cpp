@@ -104,7 +104,7 @@ TEST_CASE("the coronary tree has CCTA-like intensities and labelled segments", "
   std::set<int> listed;
   for (const auto& s : d.meta["segments"]) listed.insert(s["id"].get<int>());
   CHECK(segment_ids == listed);
-  CHECK(listed == std::set<int>{1, 2, 3, 5, 6, 7, 8, 9, 11, 13});
+  CHECK(listed == std::set<int>{1, 2, 3, 5, 6, 7, 8, 9, 10, 11, 12, 13});
   // Each segment's reference grade is its largest stenosis.
   std::map<int, double> grade;
   for (const auto& st : d.meta["stenoses"])
