@@ -39,8 +39,8 @@ struct Score {
 class Scorer {
  public:
   virtual ~Scorer() = default;
-  // Throws a usage error when a required input is missing, a runtime error naming the
-  // inputs when their grids differ.
+  // Thread-safe (no state). Throws a usage error when a required input is missing, a
+  // runtime error naming the inputs when their grids differ.
   virtual Score score(const ScoreInput& input) const = 0;
 };
 

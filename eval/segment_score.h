@@ -8,7 +8,7 @@
 //   assign = peak (default): the region's peak voxel carries the segment's label; when
 //            the peak voxel is unlabelled, the nearest labelled voxel within
 //            tolerance_mm of it decides (none: the region lies in no segment);
-//   assign = any:  any voxel of the region carries the segment's label.
+//   assign = any:  any voxel of the region carries the segment's label (no tolerance).
 // Only the segments listed in the grades are scored; detections in unlisted segments
 // are reported, not counted. A ratio with a zero denominator is undefined (null in JSON).
 #include <optional>
