@@ -6,6 +6,8 @@
 #   stenomap map out/data/coronary_tree.mha -o out/data/coronary_tree.map.mha --u8
 #   stenomap figure experiments/figures/fig3_9_3_10_classification.yaml --data out/data -o out/figures
 title: "Figures 3.9/3.10-like: conventional vs stenosis-based classification (coronary tree)"
+# Seen from above (elevation 89): the tree between the aortic root (bottom) and the
+# ventricle (top).
 panel_size: [360, 360]
 backend: gl
 panels:
@@ -13,18 +15,18 @@ panels:
     volume: coronary_tree.mha
     tf: ../tf/ccta_coronary.json
     strategy: tf1d
-    camera: [20, 20, 1.1]
+    camera: [0, 89, 1.6]
   - caption: "(b) stenosis-based, delta = 1.0"
     volume: coronary_tree.mha
     map: coronary_tree.map.mha
     tf: ../tf/ccta_coronary.json
     strategy: stenosis
     set: {delta: 1.0}
-    camera: [20, 20, 1.1]
+    camera: [0, 89, 1.6]
   - caption: "(c) stenosis-based, delta = 0.4"
     volume: coronary_tree.mha
     map: coronary_tree.map.mha
     tf: ../tf/ccta_coronary.json
     strategy: stenosis
     set: {delta: 0.4}
-    camera: [20, 20, 1.1]
+    camera: [0, 89, 1.6]

@@ -17,6 +17,7 @@ struct MprCliOptions {
 int run_mpr(const MprCliOptions& c) {
   using namespace render;
   MprOptions o;
+  o.map_style = MprOptions::MapStyle::Degree;
   o.window = c.window;
   o.level = c.level;
   o.pixel_mm = c.pixel_mm;
@@ -43,7 +44,7 @@ Command mpr_command(CLI::App& parent) {
   set_example(app, "stenomap mpr ct.mha --map map.mha --at 256,240,150 --roi 230,220,140,280,260,160 -o mpr.png");
   auto o = std::make_shared<MprCliOptions>();
   app->add_option("volume", o->volume, "Intensity volume (HU)")->required();
-  app->add_option("--map", o->map, "Stenosis map, drawn in green with opacity growing with the degree");
+  app->add_option("--map", o->map, "Stenosis map, drawn in green, brighter for a higher degree");
   app->add_option("--at", o->at, "Voxel the three slices go through (default: the centre)")->type_name("X,Y,Z");
   app->add_option("--roi", o->roi, "ROI box outline, inclusive voxel indices")->type_name("X0,Y0,Z0,X1,Y1,Z1");
   app->add_option("--window", o->window, "Window width (HU)")->capture_default_str()->check(CLI::PositiveNumber);

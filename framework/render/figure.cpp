@@ -114,6 +114,8 @@ Image render_panel(const FigureReader& r, const YAML::Node& p, const std::string
       for (int i = 0; i < 6; ++i) (*o.roi)[i] = int64_t(roi[i]);
     }
     o.map = map;
+    o.map_style = MprOptions::MapStyle::Degree;
+    o.pixel_mm = mpr_pixel_for_height(volume.geometry(), size[1]);
     return render_mpr(volume, o);
   }
 

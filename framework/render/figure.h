@@ -20,7 +20,7 @@
 //       clip: [0, 0, 0, 1, 1, 1]            # fractions of the extent
 //       step: 0.5                           # voxels
 //     - caption: "(b) central slices"
-//       kind: mpr
+//       kind: mpr                           # scaled to the panel height
 //       volume: three_stenoses/volume.mha
 //       map: three_stenoses/map.mha
 //       at: [32, 32, 32]                    # voxel index (default: the centre)

@@ -54,7 +54,11 @@ void draw_slice(Image& out, int x0, const Volume<float>& v, const MprOptions& o,
       auto idx = voxel_at(px, row);
       float grey = std::clamp((v(idx[0], idx[1], idx[2]) - lo) / width, 0.0f, 1.0f);
       Rgb c{grey, grey, grey};
-      if (o.map) c = blend(c, o.map_color, o.map_opacity * (*o.map)(idx[0], idx[1], idx[2]));
+      if (o.map) {
+        float degree = (*o.map)(idx[0], idx[1], idx[2]);
+        if (o.map_style == MprOptions::MapStyle::Tint) c = blend(c, o.map_color, o.map_opacity * degree);
+        else if (degree >= o.map_floor) c = blend(c, degree_color(degree), o.map_opacity);
+      }
       if (o.roi) {
         auto inside = [&](int col_pixel, int row_pixel) {
           return col_pixel >= 0 && col_pixel < w && row_pixel >= 0 && row_pixel < h &&
@@ -68,6 +72,17 @@ void draw_slice(Image& out, int x0, const Volume<float>& v, const MprOptions& o,
 }
 
 }  // namespace
+
+Rgb degree_color(float s) {
+  s = std::clamp(s, 0.0f, 1.0f);
+  return {0.6f * s, 0.35f + 0.65f * s, 0.3f * s};
+}
+
+double mpr_pixel_for_height(const Geometry& g, int height) {
+  double mm = 0;
+  for (const auto& p : planes) mm = std::max(mm, g.size[p.row_axis] * g.spacing[p.row_axis]);
+  return mm / std::max(1, height);
+}
 
 std::vector<int64_t> parse_integers(const std::string& text, size_t count, const std::string& what) {
   std::vector<int64_t> v;

@@ -61,8 +61,8 @@ TEST_CASE("a figure puts its panels side by side with captions and a title") {
   std::string out = render_figure(f.figure(two_panels), f.dir / "out", f.run());
   CHECK(out == f.dir / "out/fig.png");
   Image img = read_png(out);
-  // 8-pixel gaps; MPR of 32^3 at 0.5 mm: 3 x 32 pixels + 2 x 4 gaps
-  CHECK(img.width == 8 + 48 + 8 + 48 + 8 + (3 * 32 + 8) + 8);
+  // 8-pixel gaps; the MPR of a cube scaled to the panel height: 3 x 40 pixels + 2 x 4 gaps
+  CHECK(img.width == 8 + 48 + 8 + 48 + 8 + (3 * 40 + 8) + 8);
   CHECK(img.height == 40 + 40 + 30);  // title, the tallest panel, captions
 }
 

@@ -44,24 +44,49 @@ TEST_CASE("the window maps level - width/2 to black and level + width/2 to white
   CHECK(int(img.pixel(17, 5)[0]) == 255);  // axial, x >= 10
 }
 
-TEST_CASE("the map overlay tints constricted voxels towards green and leaves the rest grey") {
+TEST_CASE("the map overlay colours constricted voxels green by degree and leaves the rest grey") {
   const TubeScene& s = test::tubes64();
   MprOptions o;
   o.map = s.map;
+  o.map_style = MprOptions::MapStyle::Degree;
   Image plain = render_mpr(s.intensity, MprOptions{});
   Image tinted = render_mpr(s.intensity, o);
-  size_t green = 0, changed = 0, away_from_green = 0;
+  size_t green = 0, changed = 0;
   for (int y = 0; y < tinted.height; ++y)
     for (int x = 0; x < tinted.width; ++x) {
       const uint8_t *t = tinted.pixel(x, y), *p = plain.pixel(x, y);
-      if (t[1] > t[0] + 40) ++green;
-      if (t[0] != p[0] || t[1] != p[1] || t[2] != p[2]) ++changed;
-      if (t[0] > p[0] || t[1] < p[1] || t[2] > p[2]) ++away_from_green;
+      if (t[0] == p[0] && t[1] == p[1] && t[2] == p[2]) continue;
+      ++changed;
+      if (t[1] > t[0] && t[1] > t[2]) ++green;
     }
-  CHECK(green > 20);
-  CHECK(changed >= green);
-  CHECK(away_from_green == 0);
+  CHECK(changed > 20);
+  CHECK(green == changed);
   CHECK(changed < size_t(tinted.width) * tinted.height / 10);  // only the narrowings
+  CHECK(degree_color(0.9f).g > degree_color(0.3f).g);           // brighter for a higher degree
+}
+
+TEST_CASE("the tint overlay blends its colour in with opacity growing with the map value") {
+  Volume<float> v = anisotropic();
+  Volume<float> map = v.like<float>();
+  for (int64_t x = 10; x < 20; ++x)
+    for (int64_t y = 0; y < 10; ++y)
+      for (int64_t z = 0; z < 5; ++z) map(x, y, z) = x < 15 ? 0.5f : 1.0f;
+  MprOptions o;
+  o.window = 2;
+  o.level = 1;  // 0 HU is black
+  o.map = map;
+  o.map_color = {1, 0, 0};
+  o.map_opacity = 0.8f;
+  Image img = render_mpr(v, o);
+  CHECK(int(img.pixel(2, 5)[0]) == 0);                                   // no map
+  CHECK(int(img.pixel(12, 5)[0]) == Approx(0.4 * 255).margin(1));         // S = 0.5
+  CHECK(int(img.pixel(17, 5)[0]) == Approx(0.8 * 255).margin(1));         // S = 1
+}
+
+TEST_CASE("an MPR scaled for a panel height fills it") {
+  MprOptions o;
+  o.pixel_mm = mpr_pixel_for_height(anisotropic().geometry(), 100);
+  CHECK(render_mpr(anisotropic(), o).height == 100);
 }
 
 TEST_CASE("an ROI outline is drawn around the box in the slice through it") {
