@@ -14,7 +14,7 @@ ParamSchema detection_params() {
   return {float_param("threshold", 0.5, 0.0, 1.0, "", "a voxel is detected when map > threshold (strictly)"),
           int_param("connectivity", 26, 6, 26, "", "voxel connectivity of regions: 6, 18 or 26"),
           int_param("min_size", 1, 1, std::nullopt, "voxels", "detected regions smaller than this are dropped"),
-          float_param("tolerance_mm", 0.0, 0.0, 100.0, "mm", "a detection this close to a truth region or segment touches it")};
+          float_param("tolerance_mm", 0.0, 0.0, 20.0, "mm", "a detection this close to a truth region or segment touches it")};
 }
 
 DetectionOptions detection_options(const ParamSet& p) {
