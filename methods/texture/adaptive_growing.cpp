@@ -32,8 +32,8 @@ struct Hull {
 
 class Grower {
  public:
-  Grower(const Volume<float>& image, const GrowingOptions& o)
-      : image_(image), r_max_(o.r_max), jarque_bera_(o.alpha_normality), welch_(o.alpha_similarity) {
+  Grower(const Volume<float>& image, const GrowingOptions& o, const uint8_t* within)
+      : image_(image), within_(within), r_max_(o.r_max), jarque_bera_(o.alpha_normality), welch_(o.alpha_similarity) {
     for (int r = 0; r <= r_max_; ++r) {
       Hull h;
       h.offsets = hull_offsets(r);
@@ -54,13 +54,14 @@ class Grower {
       s4 += d2 * d2;
     };
     const Hull& h = hulls_[r];
-    if (interior) {
+    if (interior && !within_) {
       for (int64_t off : h.linear) accumulate(v[index + off]);
       n = double(h.linear.size());
     } else {
       for (size_t k = 0; k < h.offsets.size(); ++k) {
         const auto& d = h.offsets[k];
-        if (!image_.inside(x + d[0], y + d[1], z + d[2])) continue;
+        if (!interior && !image_.inside(x + d[0], y + d[1], z + d[2])) continue;
+        if (within_ && !within_[index + h.linear[k]]) continue;
         accumulate(v[index + h.linear[k]]);
         n += 1;
       }
@@ -88,6 +89,7 @@ class Grower {
 
  private:
   const Volume<float>& image_;
+  const uint8_t* within_;
   int r_max_;
   JarqueBeraTest jarque_bera_;
   WelchTest welch_;
@@ -97,12 +99,14 @@ class Grower {
 }  // namespace
 
 LocalStatistics adaptive_growing(const Volume<float>& image, const std::vector<size_t>& voxels,
-                                 const GrowingOptions& options) {
+                                 const GrowingOptions& options, const Volume<uint8_t>* within) {
+  if (within && !within->geometry().same_grid(image.geometry()))
+    throw usage_error("adaptive growing", "the neighbourhood mask is on another grid than the image");
   if (options.r_max < 1 || options.r_max > 32)
     throw usage_error("adaptive growing", "r_max must be in 1..32 voxels, got " + std::to_string(options.r_max));
   for (double a : {options.alpha_normality, options.alpha_similarity})
     if (!(a > 0 && a < 1)) throw usage_error("adaptive growing", "significance levels must be in (0, 1)");
-  Grower grower(image, options);
+  Grower grower(image, options, within ? within->data() : nullptr);
   LocalStatistics out;
   out.mean.resize(voxels.size());
   out.std.resize(voxels.size());

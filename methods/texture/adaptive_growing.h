@@ -28,8 +28,9 @@ struct LocalStatistics {
 // The integer offsets of hull r: r-1 < |d| <= r (Euclidean, voxels); hull 0 is {0}.
 std::vector<std::array<int, 3>> hull_offsets(int r);
 
-// Local statistics at each listed voxel index; the spheres read the whole image.
+// Local statistics at each listed voxel index. The spheres read the whole image, or
+// only the voxels where `within` is non-zero when it is given (same grid).
 LocalStatistics adaptive_growing(const Volume<float>& image, const std::vector<size_t>& voxels,
-                                 const GrowingOptions& options);
+                                 const GrowingOptions& options, const Volume<uint8_t>* within = nullptr);
 
 }  // namespace stenomap::texture

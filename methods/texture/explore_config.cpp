@@ -132,7 +132,7 @@ render::TransferFunction1D read_tf1d(const Reader& r, const YAML::Node& n, const
 
 void read_features(const Reader& r, const YAML::Node& n, ExploreConfig& c) {
   r.keys(n, "features", {"r_max", "alpha_normality", "alpha_similarity", "discretisation", "bins", "bin_width",
-                         "aggregation", "cache"});
+                         "aggregation", "neighbourhood", "cache"});
   FeatureOptions& f = c.features;
   if (n["r_max"]) f.growing.r_max = r.integer(n["r_max"], "features.r_max", 1, 32);
   if (n["alpha_normality"]) f.growing.alpha_normality = r.probability(n["alpha_normality"], "features.alpha_normality");
@@ -147,6 +147,11 @@ void read_features(const Reader& r, const YAML::Node& n, ExploreConfig& c) {
   if (n["bin_width"]) {
     f.discretisation.bin_width = r.number(n["bin_width"], "features.bin_width");
     if (!(f.discretisation.bin_width > 0)) r.fail(n["bin_width"], "'features.bin_width' must be positive");
+  }
+  if (n["neighbourhood"]) {
+    std::string v = r.text(n["neighbourhood"], "features.neighbourhood");
+    if (v != "selected" && v != "all") r.fail(n["neighbourhood"], "'features.neighbourhood' must be selected or all");
+    f.neighbourhood_selected = v == "selected";
   }
   if (n["cache"]) c.cache = r.value<bool>(n["cache"], "features.cache", "true or false");
 }

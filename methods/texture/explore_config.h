@@ -11,7 +11,9 @@
 //     opacity: [[x, alpha], ...]             # piecewise linear; features where alpha > 0
 //     colors: [[x, r, g, b], ...]
 //   features: {r_max: 6, alpha_normality: 0.05, alpha_similarity: 0.05,
-//              discretisation: bin_number, bins: 16, bin_width: 1, aggregation: merged, cache: true}
+//              discretisation: bin_number, bins: 16, bin_width: 1, aggregation: merged,
+//              neighbourhood: selected,      # spheres/blocks use only 1D-TF-selected voxels (or: all)
+//              cache: true}
 //   axes: [radius, mean, std, energy, contrast, correlation, homogeneity, entropy, idm]
 //   invert: [radius]                         # axes drawn top-down
 //   ranges: {std: [0, 50]}                   # axis ranges (default: the data's min and max)

@@ -31,7 +31,8 @@ nlohmann::json FeatureOptions::to_json() const {
           {"discretisation", to_string(discretisation.mode)},
           {"bins", discretisation.bins},
           {"bin_width", discretisation.bin_width},
-          {"aggregation", to_string(aggregation)}};
+          {"aggregation", to_string(aggregation)},
+          {"neighbourhood", neighbourhood_selected ? "selected" : "all"}};
 }
 
 const std::vector<std::string>& feature_columns() {
@@ -51,7 +52,8 @@ std::vector<size_t> mask_voxels(const Volume<uint8_t>& mask) {
 }
 
 std::vector<TextureFeatures> block_texture(const GreyLevels& levels, const std::vector<size_t>& voxels,
-                                           const std::vector<uint8_t>& radius, Aggregation a) {
+                                           const std::vector<uint8_t>& radius, Aggregation a,
+                                           const Volume<uint8_t>* within) {
   const Volume<uint8_t>& l = levels.levels;
   std::vector<TextureFeatures> out(voxels.size());
   tbb::parallel_for(tbb::blocked_range<size_t>(0, voxels.size(), 64), [&](const tbb::blocked_range<size_t>& range) {
@@ -66,7 +68,7 @@ std::vector<TextureFeatures> block_texture(const GreyLevels& levels, const std::
         box.hi[k] = std::min<int64_t>(l.geometry().size[k] - 1, p[k] + r);
       }
       std::fill(counts.counts.begin(), counts.counts.end(), 0u);
-      count_box_pairs(l, box, counts);
+      count_box_pairs(l, box, counts, within);
       out[i] = glcm_features(counts, a);
     }
   });
@@ -82,7 +84,8 @@ FeatureTable compute_features(const Volume<float>& image, const Volume<uint8_t>&
   if (voxels.empty()) throw usage_error("feature mask", "selects no voxels (the 1D TF has zero opacity everywhere)");
 
   auto start = std::chrono::steady_clock::now();
-  LocalStatistics stats = adaptive_growing(image, voxels, options.growing);
+  const Volume<uint8_t>* within = options.neighbourhood_selected ? &mask : nullptr;
+  LocalStatistics stats = adaptive_growing(image, voxels, options.growing, within);
   t.growing_s = seconds_since(start);
 
   start = std::chrono::steady_clock::now();
@@ -90,7 +93,7 @@ FeatureTable compute_features(const Volume<float>& image, const Volume<uint8_t>&
   t.discretisation_s = seconds_since(start);
 
   start = std::chrono::steady_clock::now();
-  std::vector<TextureFeatures> texture = block_texture(levels, voxels, stats.radius, options.aggregation);
+  std::vector<TextureFeatures> texture = block_texture(levels, voxels, stats.radius, options.aggregation, within);
   t.glcm_s = seconds_since(start);
 
   FeatureTable table;

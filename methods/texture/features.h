@@ -19,6 +19,9 @@ struct FeatureOptions {
   GrowingOptions growing;
   Discretisation discretisation;  // range from the selected voxels
   Aggregation aggregation = Aggregation::Merged;
+  // Spheres and blocks use only the selected voxels (true), so that transparent
+  // material (air around a head) does not enter a voxel's statistics, or every voxel.
+  bool neighbourhood_selected = true;
   nlohmann::json to_json() const;
 };
 
@@ -31,13 +34,15 @@ const std::vector<std::string>& feature_columns();  // radius, mean, std, energy
 
 // Features at every voxel where mask != 0: radius, mean and std of adaptive growing,
 // then the GLCM features of the cube block of half-size `radius` around the voxel
-// (pairs with both voxels in the block and the image).
+// (pairs with both voxels in the block, the image and, by default, the mask).
 FeatureTable compute_features(const Volume<float>& image, const Volume<uint8_t>& mask, const FeatureOptions& options,
                               FeatureTimings* timings = nullptr);
 
-// Texture features of one block per listed voxel, half-size radius[i] (voxels).
+// Texture features of one block per listed voxel, half-size radius[i] (voxels), with
+// pairs restricted to `within` when given.
 std::vector<TextureFeatures> block_texture(const GreyLevels& levels, const std::vector<size_t>& voxels,
-                                           const std::vector<uint8_t>& radius, Aggregation a);
+                                           const std::vector<uint8_t>& radius, Aggregation a,
+                                           const Volume<uint8_t>* within = nullptr);
 
 // Whole-ROI GLCM features: pairs with both voxels in the mask (IBSI conditions).
 TextureFeatures roi_texture(const Volume<float>& image, const Volume<uint8_t>& mask, const Discretisation& d,

@@ -55,32 +55,25 @@ void for_each_box_row(const Volume<uint8_t>& levels, const Box& box, const std::
     for (int64_t y = lo[1]; y <= hi[1]; ++y) row(levels.index(lo[0], y, z), hi[0] - lo[0] + 1, offset);
 }
 
-Box whole(const Volume<uint8_t>& v) { return {{0, 0, 0}, {v.nx() - 1, v.ny() - 1, v.nz() - 1}}; }
-
 }  // namespace
 
-void count_box_pairs(const Volume<uint8_t>& levels, const Box& box, GlcmCounts& c) {
+void count_box_pairs(const Volume<uint8_t>& levels, const Box& box, GlcmCounts& c, const Volume<uint8_t>* within) {
   const uint8_t* l = levels.data();
+  const uint8_t* in = within ? within->data() : nullptr;
   int ng = c.levels;
   for (int d = 0; d < kGlcmDirections; ++d) {
     uint32_t* m = c.matrix(d);
     for_each_box_row(levels, box, glcm_directions()[d], [&](size_t first, int64_t count, int64_t offset) {
       const uint8_t* a = l + first;
       const uint8_t* b = a + offset;
-      for (int64_t i = 0; i < count; ++i) ++m[a[i] * ng + b[i]];
-    });
-  }
-}
-
-void count_mask_pairs(const Volume<uint8_t>& levels, const Volume<uint8_t>& mask, GlcmCounts& c) {
-  const uint8_t* l = levels.data();
-  const uint8_t* in = mask.data();
-  int ng = c.levels;
-  for (int d = 0; d < kGlcmDirections; ++d) {
-    uint32_t* m = c.matrix(d);
-    for_each_box_row(levels, whole(levels), glcm_directions()[d], [&](size_t first, int64_t count, int64_t offset) {
-      for (size_t u = first; u < first + size_t(count); ++u)
-        if (in[u] && in[u + offset]) ++m[l[u] * ng + l[u + offset]];
+      if (!in) {
+        for (int64_t i = 0; i < count; ++i) ++m[a[i] * ng + b[i]];
+        return;
+      }
+      const uint8_t* ia = in + first;
+      const uint8_t* ib = ia + offset;
+      for (int64_t i = 0; i < count; ++i)
+        if (ia[i] && ib[i]) ++m[a[i] * ng + b[i]];
     });
   }
 }

@@ -36,10 +36,14 @@ struct Box {
   std::array<int64_t, 3> lo, hi;  // inclusive voxel bounds
 };
 
-// Pairs with both voxels in the box (Eq. 4.1 on a block).
-void count_box_pairs(const Volume<uint8_t>& levels, const Box& box, GlcmCounts& c);
+// Pairs with both voxels in the box (Eq. 4.1 on a block), and in `within` when given.
+void count_box_pairs(const Volume<uint8_t>& levels, const Box& box, GlcmCounts& c,
+                     const Volume<uint8_t>* within = nullptr);
 // Pairs with both voxels in the mask (non-zero), over the whole volume (IBSI ROI).
-void count_mask_pairs(const Volume<uint8_t>& levels, const Volume<uint8_t>& mask, GlcmCounts& c);
+inline Box whole_volume(const Volume<uint8_t>& v) { return {{0, 0, 0}, {v.nx() - 1, v.ny() - 1, v.nz() - 1}}; }
+inline void count_mask_pairs(const Volume<uint8_t>& levels, const Volume<uint8_t>& mask, GlcmCounts& c) {
+  count_box_pairs(levels, whole_volume(levels), c, &mask);
+}
 
 struct TextureFeatures {
   double energy = 0, contrast = 0, correlation = 0, homogeneity = 0, entropy = 0, idm = 0;

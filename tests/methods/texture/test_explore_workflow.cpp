@@ -92,3 +92,20 @@ TEST_CASE("explore refuses a truth on another grid in one line", "[explore][work
   REQUIRE(r.output.find("stenomap: error: truth: its grid") != std::string::npos);
   REQUIRE_FALSE(std::filesystem::exists(dir / "out/summary.json"));
 }
+
+// Figures 4.9-4.10 on the built-in brain_tumor_like phantom, with the shipped configs.
+TEST_CASE("on brain_tumor_like the 1D TF alone fails, the shipped k-means (k = 4) and brush configs reach Dice >= 0.8",
+          "[explore][workflow][phantom]") {
+  test::TempDir dir;
+  for (const char* name : {"brain_tumor_kmeans", "brain_tumor_brush"}) {
+    std::string config = std::string(STENOMAP_SOURCE_DIR) + "/experiments/explore/" + name + ".yaml";
+    auto r = test::run_cli("--quiet explore --config " + config + " -o " + (dir / name));
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    nlohmann::json s = read_json(dir / (std::string(name) + "/summary.json"));
+    std::cout << name << ": Dice 1D TF " << s["dice_tf1d"] << ", selection " << s["dice"] << "\n";
+    REQUIRE(s["source"] == "phantom:brain_tumor_like");
+    REQUIRE(s["dice_tf1d"].get<double>() < 0.2);
+    REQUIRE(s["dice"].get<double>() >= 0.8);
+  }
+}
