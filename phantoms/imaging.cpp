@@ -24,23 +24,35 @@ std::vector<float> gaussian_kernel(double sigma_voxels) {
   return out;
 }
 
-// Convolves every line along `axis` with the kernel.
+// out[i] = sum_j k[j] in[i + j - r] along `axis`, edges replicated. Rows (x) go through
+// a padded copy; along y and z whole rows or slices are combined, so every inner loop
+// runs over contiguous memory.
 void convolve_axis(Volume<float>& v, int axis, const std::vector<float>& kernel) {
   if (kernel.size() == 1) return;
-  const int64_t n[3] = {v.nx(), v.ny(), v.nz()};
-  const int64_t stride[3] = {1, v.nx(), v.nx() * v.ny()};
-  const int a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;
-  const int64_t len = n[axis], radius = static_cast<int64_t>(kernel.size() / 2);
-  tbb::parallel_for(int64_t{0}, n[a2], [&](int64_t j2) {
-    std::vector<float> line(len);
-    for (int64_t j1 = 0; j1 < n[a1]; ++j1) {
-      float* base = v.data() + j1 * stride[a1] + j2 * stride[a2];
-      for (int64_t i = 0; i < len; ++i) line[i] = base[i * stride[axis]];
-      for (int64_t i = 0; i < len; ++i) {
-        float acc = 0;
-        for (int64_t k = -radius; k <= radius; ++k) acc += kernel[k + radius] * line[std::clamp(i + k, int64_t{0}, len - 1)];
-        base[i * stride[axis]] = acc;
+  const int64_t nx = v.nx(), ny = v.ny(), nz = v.nz(), r = static_cast<int64_t>(kernel.size() / 2);
+  const Volume<float> src = v.clone();
+  auto accumulate = [&](float* out, const float* in, int64_t n, float w) {
+    for (int64_t i = 0; i < n; ++i) out[i] += w * in[i];
+  };
+  tbb::parallel_for(int64_t{0}, nz, [&](int64_t z) {
+    float* slice = v.data() + z * nx * ny;
+    if (axis == 0) {
+      std::vector<float> line(nx + 2 * r);
+      for (int64_t y = 0; y < ny; ++y) {
+        const float* row = src.data() + (z * ny + y) * nx;
+        for (int64_t i = 0; i < nx + 2 * r; ++i) line[i] = row[std::clamp(i - r, int64_t{0}, nx - 1)];
+        std::fill(slice + y * nx, slice + (y + 1) * nx, 0.0f);
+        for (int64_t j = 0; j <= 2 * r; ++j) accumulate(slice + y * nx, line.data() + j, nx, kernel[j]);
       }
+    } else if (axis == 1) {
+      std::fill(slice, slice + nx * ny, 0.0f);
+      for (int64_t y = 0; y < ny; ++y)
+        for (int64_t j = 0; j <= 2 * r; ++j)
+          accumulate(slice + y * nx, src.data() + (z * ny + std::clamp(y + j - r, int64_t{0}, ny - 1)) * nx, nx, kernel[j]);
+    } else {
+      std::fill(slice, slice + nx * ny, 0.0f);
+      for (int64_t j = 0; j <= 2 * r; ++j)
+        accumulate(slice, src.data() + std::clamp(z + j - r, int64_t{0}, nz - 1) * nx * ny, nx * ny, kernel[j]);
     }
   });
 }
