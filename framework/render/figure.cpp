@@ -94,7 +94,6 @@ Rgb rgb_of(const std::vector<double>& v) { return {float(v[0]), float(v[1]), flo
 Image render_panel(const FigureReader& r, const YAML::Node& p, const std::string& yaml_dir, const FigureRun& run,
                    Backend backend, std::array<int, 2> size, Loaded& loaded, std::map<Backend, std::unique_ptr<Renderer>>& renderers) {
   const std::string data = run.data_dir;
-  if (!p["volume"]) r.fail(p, "volume", "missing: the intensity volume of the panel");
   const std::string volume_path = resolve(data, r.scalar<std::string>(p, "volume", "", "a path"));
   const Volume<float>& volume = r.scalar<bool>(p, "volume_is_map", false, "true or false")
                                     ? loaded.unit_map(volume_path)
@@ -119,7 +118,6 @@ Image render_panel(const FigureReader& r, const YAML::Node& p, const std::string
     return render_mpr(volume, o);
   }
 
-  if (!p["tf"]) r.fail(p, "tf", "missing: a ParaView preset for the 1-D TF");
   RenderScene scene;
   scene.intensity = volume;
   scene.tf = read_paraview_preset(resolve(yaml_dir, r.scalar<std::string>(p, "tf", "", "a path")));
@@ -210,19 +208,28 @@ std::string render_figure(const std::string& yaml_path, const std::string& out_d
   std::map<Backend, std::unique_ptr<Renderer>> renderers;
   std::vector<Image> images;
   std::vector<std::string> captions;
+  // The whole file is checked before the first panel renders.
   for (size_t i = 0; i < panels.size(); ++i) {
     const YAML::Node p = panels[i];
     r.keys(p, fmt::format("panels[{}]", i),
-           {"caption", "kind", "volume", "volume_is_map", "map", "tf", "strategy", "set", "camera", "perspective", "background", "clip",
-            "step", "at", "window", "level", "roi"});
+           {"caption", "kind", "volume", "volume_is_map", "map", "tf", "strategy", "set", "camera", "perspective",
+            "background", "clip", "step", "at", "window", "level", "roi"});
     auto kind = r.scalar<std::string>(p, "kind", "render", "render or mpr");
     if (kind != "render" && kind != "mpr") r.fail(p["kind"], "kind", fmt::format("expected render or mpr, found '{}'", kind));
+    if (!p["volume"]) r.fail(p, fmt::format("panels[{}].volume", i), "missing: the intensity volume of the panel");
+    if (kind == "render" && !p["tf"]) r.fail(p, fmt::format("panels[{}].tf", i), "missing: a ParaView preset for the 1-D TF");
+  }
+  for (size_t i = 0; i < panels.size(); ++i) {
+    const YAML::Node p = panels[i];
     captions.push_back(r.scalar<std::string>(p, "caption", "", "a caption"));
     images.push_back(render_panel(r, p, yaml_dir, run, backend, {int(size[0]), int(size[1])}, loaded, renderers));
   }
   ensure_directory(out_dir);
   std::string out = (fs::path(out_dir) / (fs::path(yaml_path).stem().string() + ".png")).string();
   write_png(compose_panels(images, captions, r.scalar<std::string>(root, "title", "", "a title")), out);
+  nlohmann::json config{{"figure", fs::absolute(yaml_path).string()}, {"data", fs::absolute(run.data_dir).string()},
+                        {"backend", to_string(backend)}, {"yaml", YAML::Dump(root)}};
+  write_result_json(out + ".json", {{"image", out}, {"captions", captions}}, config);
   return out;
 }
 

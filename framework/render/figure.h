@@ -40,7 +40,8 @@ struct FigureRun {
   std::optional<Backend> backend;          // overrides the file's backend
 };
 
-// Renders the figure to <out_dir>/<name of the YAML file>.png and returns that path.
+// Renders the figure to <out_dir>/<name of the YAML file>.png, with <...>.png.json
+// holding the captions and the provenance, and returns the PNG's path.
 std::string render_figure(const std::string& yaml_path, const std::string& out_dir, const FigureRun& run);
 
 // Panels side by side on a black canvas, each with its caption under it, a title on top.

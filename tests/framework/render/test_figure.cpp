@@ -64,6 +64,7 @@ TEST_CASE("a figure puts its panels side by side with captions and a title") {
   // 8-pixel gaps; the MPR of a cube scaled to the panel height: 3 x 40 pixels + 2 x 4 gaps
   CHECK(img.width == 8 + 48 + 8 + 48 + 8 + (3 * 40 + 8) + 8);
   CHECK(img.height == 40 + 40 + 30);  // title, the tallest panel, captions
+  CHECK_THAT(test::read_file(out + ".json"), Catch::Contains("provenance") && Catch::Contains("(b) stenosis"));
 }
 
 TEST_CASE("composed panels keep their pixels") {
@@ -84,6 +85,14 @@ TEST_CASE("a figure with an unknown key is refused naming the file, line and key
     CHECK_THAT(e.what(), Catch::Contains("fig.yaml:4") && Catch::Contains("camra") && Catch::Contains("camera"));
   }
   CHECK_FALSE(std::filesystem::exists(f.dir / "out/fig.png"));
+}
+
+TEST_CASE("a figure is checked whole before the first panel renders") {
+  FigureFixture f;
+  std::string yaml = f.figure("panels:\n  - volume: volume.mha\n    tf: lumen.json\n  - kind: mpr\n");
+  CHECK_THROWS_WITH(render_figure(yaml, f.dir / "out", f.run()), Catch::Contains("fig.yaml:4") && Catch::Contains("panels[1].volume"));
+  yaml = f.figure("panels:\n  - volume: volume.mha\n    kind: vr\n");
+  CHECK_THROWS_WITH(render_figure(yaml, f.dir / "out", f.run()), Catch::Contains("expected render or mpr"));
 }
 
 TEST_CASE("a figure panel with a missing volume or a bad strategy parameter names it") {

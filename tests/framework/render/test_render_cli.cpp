@@ -80,6 +80,18 @@ TEST_CASE("stenomap bench render times both backends") {
   CHECK_THAT(r.output, Catch::Contains("gl ") && Catch::Contains("cpu ") && Catch::Contains("ms/frame"));
 }
 
+TEST_CASE("without an EGL driver the GL backend fails with one clear line and no output") {
+  CliData d;
+  // GLVND finds no vendor library: no EGL at all.
+  setenv("__EGL_VENDOR_LIBRARY_FILENAMES", "/nonexistent/egl_vendor.json", 1);
+  auto r = test::run_cli("render " + d.q("ct.mha") + " --tf " + d.q("tf.json") + " --backend gl -o " + d.q("gl.png"));
+  unsetenv("__EGL_VENDOR_LIBRARY_FILENAMES");
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.output, Catch::StartsWith("stenomap: error: OpenGL (EGL, headless): "));
+  CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+  CHECK_FALSE(fs::exists(d.dir / "gl.png"));
+}
+
 TEST_CASE("the render commands' help ends with an example") {
   for (std::string cmd : {"render", "mpr", "figure", "bench render"}) {
     auto r = test::run_cli(cmd + " --help");
