@@ -205,7 +205,11 @@ class SpecParser {
       span.id = static_cast<int>(r_.integer(seg["id"], "id", 1, 65535));
       span.name = seg["name"] ? r_.text(seg["name"], "name") : fmt::format("{} {}", vessel, span.id);
       span.from = from;
-      span.to = i + 1 == list.size() ? 1.0 : (r_.require(seg, "to", "a segment before the last"), r_.number(seg["to"], "to", from, 1));
+      span.to = 1.0;
+      if (i + 1 < list.size()) {
+        r_.require(seg, "to", "a segment before the last");
+        span.to = r_.number(seg["to"], "to", from, 1);
+      }
       from = span.to;
       out.push_back(span);
     }

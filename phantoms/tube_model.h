@@ -3,6 +3,7 @@
 // (outer) radius, lumen radius and offset in a stenosis, plaque side, lumen HU, truth
 // label and segment id; and a coarse spatial grid that finds the nearest centreline
 // sample of a point quickly.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>

@@ -44,6 +44,9 @@ TEST_CASE("the lumen diameter at each stenosis centre is (1 - obstruction) x nom
     auto d = generate_phantoms("three_stenoses", 1, {"diameter_mm=2.5", "spacing_mm=0.42", "profile=gaussian"});
     CHECK(check_stenosis_diameters(d.front()) == 3);
   }
+  SECTION("a suite dataset with an occlusion, at 0.36 mm spacing") {
+    CHECK(check_stenosis_diameters(generate_phantoms("challenge18", 1, {"only=challenge18_03", "noise_scale=0"}).front()) == 2);
+  }
   SECTION("the curved, tortuous vessels of the coronary tree") {
     CHECK(check_stenosis_diameters(generate_phantoms("coronary_tree", 3, {"noise_hu=0"}).front()) == 5);
   }

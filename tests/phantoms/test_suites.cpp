@@ -2,7 +2,9 @@
 // grades with occlusions), coronary diameters of about 9-15 voxels, small grids.
 #include <catch2/catch.hpp>
 
+#include <fstream>
 #include <map>
+#include <set>
 
 #include "framework/registry/registry.h"
 #include "phantoms/embedded_suites.h"
@@ -83,6 +85,23 @@ TEST_CASE("a suite dataset generates with its stenoses labelled and its segment 
   CHECK(grades.at(1) == 100);  // the occluded proximal RCA
   CHECK(grades.at(3) == 30);
   CHECK(grades.at(2) == 0);
-  CHECK(*std::max_element(d.truth.begin(), d.truth.end()) == 1);
+  // The truth volume holds exactly the labels the JSON gives the significant stenoses.
+  std::set<int> in_volume(d.truth.begin(), d.truth.end()), in_json{0};
+  for (const auto& st : d.meta["stenoses"])
+    if (st["label"].get<int>() > 0) in_json.insert(st["label"].get<int>());
+  CHECK(in_volume == in_json);
+  CHECK(in_json == std::set<int>{0, 1});
   CHECK(d.image.geometry().size[0] <= 160);
+}
+
+TEST_CASE("the spec examples of docs/phantoms.md are valid specs", "[phantoms][suites]") {
+  std::ifstream in(std::string(STENOMAP_SOURCE_DIR) + "/docs/phantoms.md");
+  const std::string doc((std::istreambuf_iterator<char>(in)), {});
+  int examples = 0;
+  for (size_t at = doc.find("```yaml\n"); at != std::string::npos; at = doc.find("```yaml\n", at + 1)) {
+    const size_t from = at + 8, to = doc.find("```", from);
+    CHECK_NOTHROW(parse_spec(doc.substr(from, to - from), "docs/phantoms.md", 1));
+    ++examples;
+  }
+  CHECK(examples == 2);
 }
