@@ -14,7 +14,7 @@ namespace stenomap::cli {
 namespace {
 
 struct BenchOptions {
-  std::string volume, map, tf, strategy = "stenosis";
+  std::string volume, map, tf, strategy = "stenosis";  // tf1d when there is no map
   int n = 128, frames = 3;
   int width = 512, height = 512;
 };
@@ -41,13 +41,14 @@ int run_bench(const BenchOptions& o) {
     if (!o.map.empty()) inputs.stenosis_map = read_unit_map(o.map, scene.intensity.geometry());
   }
   scene.tf = o.tf.empty() ? tube_tf() : read_paraview_preset(o.tf);
-  scene.strategy = make_strategy(inputs.stenosis_map ? o.strategy : "tf1d", {"delta=0.5"}, inputs);
+  const std::string strategy = inputs.stenosis_map ? o.strategy : "tf1d";
+  scene.strategy = make_strategy(strategy, strategy == "stenosis" ? std::vector<std::string>{"delta=0.5"} : std::vector<std::string>{}, inputs);
   ViewSettings view;
   view.width = o.width;
   view.height = o.height;
   view.camera.elevation_deg = 20;
   fmt::print("volume {}, {}x{} image, strategy {}, {} frames after one warm-up\n", scene.intensity.geometry().describe(),
-             view.width, view.height, scene.strategy ? (inputs.stenosis_map ? o.strategy : "tf1d") : "", o.frames);
+             view.width, view.height, strategy, o.frames);
   for (Backend b : {Backend::Gl, Backend::Cpu}) {
     auto renderer = make_renderer(b);
     renderer->load(scene);
@@ -76,6 +77,7 @@ Command bench_render_command(CLI::App& parent) {
   auto o = std::make_shared<BenchOptions>();
   app->add_option("--volume", o->volume, "Intensity volume (default: the synthetic three-tube scene)");
   app->add_option("--map", o->map, "Stenosis map for --volume");
+  app->add_option("--strategy", o->strategy, "Strategy when there is a map (delta = 0.5 for stenosis)")->capture_default_str();
   app->add_option("--tf", o->tf, "ParaView preset (default: one for the synthetic tubes)");
   app->add_option("--n", o->n, "Size of the synthetic cube, voxels")->capture_default_str()->check(CLI::Range(16, 512));
   app->add_option("--frames", o->frames, "Timed frames per backend")->capture_default_str()->check(CLI::Range(1, 1000));

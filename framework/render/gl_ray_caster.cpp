@@ -197,6 +197,11 @@ void GlRayCaster::load(const RenderScene& scene) {
   if (!ok) throw runtime_error("OpenGL shader", "the ray-casting program did not link");
 
   const Geometry& g = scene.intensity.geometry();
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max_size);
+  if (*std::max_element(g.size.begin(), g.size.end()) > max_size)
+    throw runtime_error("OpenGL", fmt::format("the volume ({}) exceeds the driver's 3-D texture size of {} voxels per axis; "
+                                              "use --backend cpu", g.describe(), max_size));
   s.textures.push_back(texture_3d(GL_R32F, GL_FLOAT, scene.intensity.data(), g, true));
   for (const auto& v : scene.strategy->volumes())
     s.textures.push_back(texture_3d(GL_R8, GL_UNSIGNED_BYTE, v.voxels.data(), g, v.linear));
