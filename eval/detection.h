@@ -8,12 +8,13 @@
 
 #include "eval/connectivity.h"
 #include "eval/run_labelling.h"
+#include "framework/util/conventions.h"
 #include "framework/volume/volume.h"
 
 namespace stenomap::eval {
 
 struct DetectionOptions {
-  double threshold = 0.5;
+  double threshold = kDefaultTConstrict;
   Connectivity connectivity = Connectivity::Vertex;
   int64_t min_size = 1;  // voxels
 };

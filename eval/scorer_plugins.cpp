@@ -2,6 +2,7 @@
 #include "eval/grid_check.h"
 #include "eval/optional_json.h"
 #include "eval/scorer.h"
+#include "framework/util/conventions.h"
 #include "framework/registry/registry.h"
 #include "framework/util/error.h"
 
@@ -11,7 +12,7 @@ namespace {
 
 // The detection parameters both scorers declare.
 ParamSchema detection_params() {
-  return {float_param("threshold", 0.5, 0.0, 1.0, "", "a voxel is detected when map > threshold (strictly)"),
+  return {float_param("threshold", kDefaultTConstrict, 0.0, 1.0, "", "a voxel is detected when map > threshold (strictly); default T_constrict"),
           int_param("connectivity", 26, 6, 26, "", "voxel connectivity of regions: 6, 18 or 26"),
           int_param("min_size", 1, 1, std::nullopt, "voxels", "detected regions smaller than this are dropped"),
           float_param("tolerance_mm", 0.0, 0.0, 20.0, "mm", "a detection this close to a truth region or segment touches it")};

@@ -6,6 +6,6 @@ namespace stenomap {
 // T_constrict of eq. 3.12: the stenosis-map value above which a voxel is shown in the
 // constriction colour, and the default detection threshold of the region scorer.
 // Chosen by measurement on the phantom suites (docs/method-notes.md).
-inline constexpr double kDefaultTConstrict = 0.5;
+inline constexpr double kDefaultTConstrict = 0.3;
 
 }  // namespace stenomap

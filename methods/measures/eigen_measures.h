@@ -2,6 +2,7 @@
 // Per-voxel measures of the sorted Hessian eigenvalues l1 >= l2 >= l3 (bright tubes:
 // l2, l3 < 0), one short function per published formula. All are branch-light inline
 // functions so the slab engine and the whole-field path share them.
+#include <algorithm>
 #include <cmath>
 
 namespace stenomap {
@@ -19,7 +20,8 @@ inline float r_noise(float l1, float l2, float l3) { return std::sqrt(l1 * l1 + 
 // The eigenvalue sign condition of the line test (eq. 3.3).
 enum class LineCondition {
   Published,     // l3 <= l2 <= l1 < 0, as printed
-  CrossSection,  // l3 <= l2 < 0: only the cross-section must be bright-tube-like
+  CrossSection,  // l3 <= l2 < 0: only the cross-section must be bright-tube-like,
+                 // and R_blob counts only a negative l1
 };
 
 struct LineThresholds {
@@ -30,9 +32,13 @@ struct LineThresholds {
 
 // eq. 3.3: SM_line = 1 iff the sign condition holds and R_blob < T_blob,
 // R_sheet > T_sheet, R_noise > T_noise and (with the gradient test) G_l1 < T_G.
+// With the cross-section condition, a positive l1 (an intensity dip along the tube,
+// which is what a stenosis is) is not blob-like, so R_blob uses max(-l1, 0).
 inline bool is_line(float l1, float l2, float l3, float g, const LineThresholds& t) {
-  const bool signs = t.condition == LineCondition::Published ? (l1 < 0.f && l2 < 0.f) : (l2 < 0.f);
-  return signs && r_blob(l1, l2, l3) < t.t_blob && r_sheet(l2, l3) > t.t_sheet && r_noise(l1, l2, l3) > t.t_noise &&
+  const bool published = t.condition == LineCondition::Published;
+  const bool signs = published ? (l1 < 0.f && l2 < 0.f) : (l2 < 0.f);
+  const float blob = published ? r_blob(l1, l2, l3) : r_blob(std::min(l1, 0.f), l2, l3);
+  return signs && blob < t.t_blob && r_sheet(l2, l3) > t.t_sheet && r_noise(l1, l2, l3) > t.t_noise &&
          (!t.gradient_test || g < t.t_g);
 }
 
@@ -46,12 +52,13 @@ enum class Lambda1Normalization {
 struct ConstrictionParams {
   float alpha = 0.115f, beta = 0.185f;
   Lambda1Normalization normalization = Lambda1Normalization::Norm;
+  float t_noise = 0.f;  // a repair: M = 0 where R_noise < t_noise at the stenosis scale
 };
 
 // eq. 3.7-3.9: M = F_L * F_N if l1 > 0 and l3 <= l2 < 0, else 0, with
 //   F_L = exp(-(1 - |l2|/|l3|)^2 / (2 alpha^2)),  F_N = exp(-(1 - n(l1))^2 / (2 beta^2)).
 inline float constriction(float l1, float l2, float l3, const ConstrictionParams& p) {
-  if (!(l1 > 0.f && l2 < 0.f)) return 0.f;
+  if (!(l1 > 0.f && l2 < 0.f) || r_noise(l1, l2, l3) < p.t_noise) return 0.f;
   const float fl_arg = 1.f - std::abs(l2) / std::abs(l3);
   float n = l1;
   if (p.normalization == Lambda1Normalization::Norm) n = l1 / r_noise(l1, l2, l3);

@@ -6,6 +6,7 @@
 #include "framework/util/conventions.h"
 #include "framework/util/error.h"
 #include "framework/volume/morphology.h"
+#include "methods/measures/line_components.h"
 #include "methods/measures/measure.h"
 
 namespace stenomap {
@@ -18,12 +19,14 @@ ParamSchema vessel_pass_params(bool published) {
       int_param("vessel_window", 13, 3, 41, "voxels", "odd kernel support of the tube pass (Table 3.5)"),
       float_param("T_blob", 0.35, 0, 10, "", "eq. 3.3: R_blob < T_blob"),
       float_param("T_sheet", 0.25, 0, 1, "", "eq. 3.3: R_sheet > T_sheet"),
-      float_param("T_noise", 0.0035, 0, 10, "", "eq. 3.3: R_noise > T_noise (in the normalised units)"),
+      float_param("T_noise", published ? 0.0035 : 0.012, 0, 10, "", "eq. 3.3: R_noise > T_noise (in the normalised units)"),
       float_param("T_G", 0.001, 0, 10, "per voxel", "eq. 3.3: G_lambda1 < T_G"),
       bool_param("gradient_test", published, "apply the eigenvalue-gradient test G_lambda1 < T_G"),
       choice_param("line_condition", published ? "published" : "cross_section", {"published", "cross_section"},
                    "eq. 3.3 signs: published l3<=l2<=l1<0, or cross_section l3<=l2<0 (l1 free)"),
       int_param("search_dilation", published ? 0 : 2, 0, 10, "voxels", "dilation of the line mask into the search space"),
+      int_param("min_line_component", published ? 0 : 100, 0, 100000, "voxels",
+                "drop 26-connected line-mask components smaller than this before dilation (0: keep all)"),
   };
 }
 
@@ -33,8 +36,10 @@ ParamSchema stenosis_pass_params(bool published) {
       int_param("stenosis_window", 9, 3, 41, "voxels", "odd kernel support of the constriction pass (Table 3.6)"),
       float_param("alpha", 0.115, 1e-3, 10, "", "eq. 3.8 width of F_L"),
       float_param("beta", 0.185, 1e-3, 10, "", "eq. 3.9 width of F_N"),
-      choice_param("lambda1_normalization", published ? "none" : "norm", {"none", "norm", "lambda3"},
+      choice_param("lambda1_normalization", published ? "none" : "lambda3", {"none", "norm", "lambda3"},
                    "|l1| in eq. 3.9: as printed, l1/||l||, or l1/|l3|"),
+      float_param("T_noise_constriction", published ? 0 : 0.008, 0, 10, "",
+                  "noise floor of the constriction pass: M = 0 where R_noise < this at sigma_stenosis (0: off)"),
   };
 }
 
@@ -43,7 +48,7 @@ ParamSchema stenosis_map_params(bool published) {
   s.push_back(bool_param("scale_normalized", true, "multiply second derivatives by sigma^2 (mm)"));
   for (auto& p : vessel_pass_params(published)) s.push_back(p);
   for (auto& p : stenosis_pass_params(published)) s.push_back(p);
-  for (auto& p : calcium_params(!published)) s.push_back(p);
+  for (auto& p : calcium_params(false)) s.push_back(p);  // measured: suppression lost more than it won
   s.push_back(choice_param("output", "map", {"map", "line_mask", "search_space"}, "which volume the measure returns"));
   return s;
 }
@@ -64,6 +69,7 @@ StenosisMapParams StenosisMapParams::from(const ParamSet& p) {
     m.vessel.line.condition =
         p.get_string("line_condition") == "published" ? LineCondition::Published : LineCondition::CrossSection;
     m.vessel.search_dilation = static_cast<int>(p.get_int("search_dilation"));
+    m.vessel.min_component = p.get_int("min_line_component");
     if (m.vessel.window % 2 == 0) throw usage_error("vessel_window", "must be odd");
   }
   if (p.has("sigma_stenosis_mm")) {
@@ -71,6 +77,7 @@ StenosisMapParams StenosisMapParams::from(const ParamSet& p) {
     m.stenosis.window = static_cast<int>(p.get_int("stenosis_window"));
     m.stenosis.constriction.alpha = static_cast<float>(p.get_float("alpha"));
     m.stenosis.constriction.beta = static_cast<float>(p.get_float("beta"));
+    m.stenosis.constriction.t_noise = static_cast<float>(p.get_float("T_noise_constriction"));
     const std::string& n = p.get_string("lambda1_normalization");
     m.stenosis.constriction.normalization =
         n == "none" ? Lambda1Normalization::None : n == "norm" ? Lambda1Normalization::Norm : Lambda1Normalization::Lambda3;
@@ -132,7 +139,8 @@ StenosisMapResult compute_stenosis_map(const Volume<float>& image, const Stenosi
     });
   }
 
-  // Search space: the line mask dilated.
+  // Search space: the line mask without specks, dilated.
+  remove_small_components(out.line_mask, P.vessel.min_component);
   out.search_space = out.line_mask.clone();
   dilate_cube(out.search_space, P.vessel.search_dilation);
   const uint8_t* ss = out.search_space.data();

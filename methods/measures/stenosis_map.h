@@ -20,6 +20,7 @@ struct VesselPass {
   int window = 13;
   LineThresholds line;
   int search_dilation = 0;
+  int64_t min_component = 0;  // line-mask components below this size are dropped
 };
 
 struct StenosisPass {

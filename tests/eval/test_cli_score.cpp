@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "framework/util/conventions.h"
 #include "framework/io/image_io.h"
 #include "tests/eval/hand_built.h"
 #include "tests/support.h"
@@ -51,7 +52,7 @@ TEST_CASE("stenomap score writes regions, segments and FROC with provenance to J
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.output, Catch::Contains("E_FP 1") && Catch::Contains("E_FN 1"));
   nlohmann::json j = nlohmann::json::parse(test::read_file(f.out));
-  CHECK(j["threshold"] == 0.5);
+  CHECK(j["threshold"] == kDefaultTConstrict);
   CHECK(j["E_FP"] == 1);
   CHECK(j["E_FN"] == 1);
   CHECK(j["regions"]["detected_regions"].size() == 2);
@@ -67,7 +68,7 @@ TEST_CASE("stenomap score writes regions, segments and FROC with provenance to J
   CHECK(j["froc"]["points"][1]["fp_per_dataset"] == 0.0);
   CHECK(j["froc"]["area"] == Approx(0.5));
   CHECK(j["provenance"].contains("code_version"));
-  CHECK(j["provenance"]["config"]["regions"]["threshold"] == 0.5);
+  CHECK(j["provenance"]["config"]["regions"]["threshold"] == kDefaultTConstrict);
   CHECK(j["inputs"]["truth"] == f.truth);
 }
 

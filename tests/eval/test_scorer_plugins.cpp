@@ -2,6 +2,7 @@
 // name, experiment YAML validation, and agreement with the library functions.
 #include <catch2/catch.hpp>
 
+#include "framework/util/conventions.h"
 #include "eval/region_score.h"
 #include "eval/scorer.h"
 #include "eval/segment_score.h"
@@ -37,7 +38,7 @@ const ParamSpec& spec(const std::string& scorer, const std::string& name) {
 TEST_CASE("regions and segments are registered scorers with declared detection parameters", "[eval][plugins]") {
   for (const char* scorer : {"regions", "segments"}) {
     INFO(scorer);
-    CHECK(std::get<double>(spec(scorer, "threshold").default_value) == 0.5);
+    CHECK(std::get<double>(spec(scorer, "threshold").default_value) == kDefaultTConstrict);
     CHECK(std::get<int64_t>(spec(scorer, "connectivity").default_value) == 26);
     CHECK(spec(scorer, "connectivity").type == ParamType::Int);
     CHECK(*spec(scorer, "connectivity").min == 6);
