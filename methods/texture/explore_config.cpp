@@ -71,8 +71,9 @@ class Reader {
     if (!(v[0] <= v[1])) fail(n, fmt::format("'{}' must be [low, high] with low <= high", key));
     return {v[0], v[1]};
   }
-  std::string axis(const YAML::Node& n, const std::string& key) const {
-    std::string a = text(n, key);
+  std::string axis(const YAML::Node& n, const std::string& key) const { return axis_named(text(n, key), n, key); }
+  // `a` must be a feature column; errors point at `n`.
+  std::string axis_named(const std::string& a, const YAML::Node& n, const std::string& key) const {
     const auto& known = feature_columns();
     if (std::find(known.begin(), known.end(), a) == known.end()) {
       std::string hint = closest_name(a, known);
@@ -192,8 +193,7 @@ void read_selection(const Reader& r, const YAML::Node& n, SelectionSpec& s) {
       s.cluster_rank = 0;
     } else if (text.rfind("highest:", 0) == 0 || text.rfind("lowest:", 0) == 0) {
       s.cluster_highest = text[0] == 'h';
-      YAML::Node axis(text.substr(text.find(':') + 1));
-      s.cluster_axis = r.axis(axis, "selection.cluster");
+      s.cluster_axis = r.axis_named(text.substr(text.find(':') + 1), c, "selection.cluster");
       if (!s.on.empty() && std::find(s.on.begin(), s.on.end(), s.cluster_axis) == s.on.end())
         r.fail(c, fmt::format("'selection.cluster': axis '{}' is not one of the clustered axes 'on'", s.cluster_axis));
     } else {
