@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include "framework/cli/command.h"
+#include "framework/render/number_list.h"
 #include "framework/render/paraview_preset.h"
 #include "framework/render/renderer.h"
 #include "framework/render/scene_inputs.h"
@@ -15,7 +16,7 @@ namespace {
 
 struct RenderOptions {
   std::string volume, map, selection, tf, strategy = "tf1d", camera = "0,0,1", size = "512x512", backend = "gl", out;
-  std::string background = "0,0,0";
+  std::string background = "0,0,0", look_at, clip;
   std::optional<double> delta, t_constrict;
   std::vector<std::string> assignments;
   bool perspective = false, no_shading = false;
@@ -47,6 +48,14 @@ int run_render(const RenderOptions& o) {
   view.height = size[1];
   view.camera = Camera::parse(o.camera, "--camera");
   view.camera.perspective = o.perspective;
+  if (!o.look_at.empty()) {
+    auto p = parse_numbers(o.look_at, 3, "--look-at", "x,y,z in mm from the volume's first corner");
+    view.camera.look_at = std::array<double, 3>{p[0], p[1], p[2]};
+  }
+  if (!o.clip.empty()) {
+    auto c = parse_numbers(o.clip, 6, "--clip", "x0,y0,z0,x1,y1,z1 as fractions of the extent");
+    view.clip = {{float(c[0]), float(c[1]), float(c[2])}, {float(c[3]), float(c[4]), float(c[5])}};
+  }
   view.background = parse_color(o.background);
   view.shading.enabled = !o.no_shading;
   view.step_voxels = o.step;
@@ -87,6 +96,9 @@ Command render_command(CLI::App& parent) {
   add_set_option(app, o->assignments);
   app->add_option("--camera", o->camera, "Azimuth, elevation (degrees) and zoom")->type_name("AZ,EL,ZOOM")->capture_default_str();
   app->add_flag("--perspective", o->perspective, "Perspective projection (default: orthographic)");
+  app->add_option("--look-at", o->look_at, "Point the camera orbits, mm from the volume's first corner (default: its centre)")
+      ->type_name("X,Y,Z");
+  app->add_option("--clip", o->clip, "Clip box as fractions of the extent (default: 0,0,0,1,1,1)")->type_name("X0,Y0,Z0,X1,Y1,Z1");
   app->add_option("--size", o->size, "Image size")->type_name("WxH")->capture_default_str();
   app->add_option("--background", o->background, "Background colour")->type_name("R,G,B")->capture_default_str();
   app->add_option("--step", o->step, "Sampling step in voxels (of the smallest spacing)")->capture_default_str()->check(CLI::Range(0.01, 10.0));

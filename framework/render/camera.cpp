@@ -5,9 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
-#include <vector>
 
+#include "framework/render/number_list.h"
 #include "framework/util/error.h"
 
 namespace stenomap::render {
@@ -24,20 +23,8 @@ Vec3 normalized(const Vec3& a) {
 }  // namespace
 
 Camera Camera::parse(const std::string& text, const std::string& what) {
-  std::vector<double> v;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      size_t used = 0;
-      v.push_back(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw usage_error(what, fmt::format("expected az,el,zoom in degrees, degrees and a factor, found '{}'", text));
-    }
-  }
-  if (v.size() != 3 || !(v[2] > 0))
-    throw usage_error(what, fmt::format("expected az,el,zoom with zoom > 0, found '{}'", text));
+  auto v = parse_numbers(text, 3, what, "az,el,zoom in degrees, degrees and a factor");
+  if (!(v[2] > 0)) throw usage_error(what, fmt::format("expected az,el,zoom with zoom > 0, found '{}'", text));
   Camera c;
   c.azimuth_deg = v[0];
   c.elevation_deg = v[1];
@@ -52,7 +39,7 @@ Vec3 volume_extent(const Geometry& g) {
 RayFrame ray_frame(const Camera& camera, const Geometry& g, int width, int height) {
   Vec3 ext = volume_extent(g);
   Vec3 centre{ext[0] / 2, ext[1] / 2, ext[2] / 2};
-  if (camera.look_at[0] >= 0) centre = {float(camera.look_at[0]), float(camera.look_at[1]), float(camera.look_at[2])};
+  if (camera.look_at) centre = {float((*camera.look_at)[0]), float((*camera.look_at)[1]), float((*camera.look_at)[2])};
   float radius = 0.5f * std::sqrt(ext[0] * ext[0] + ext[1] * ext[1] + ext[2] * ext[2]);
   double az = camera.azimuth_deg * std::numbers::pi / 180;
   double el = std::clamp(camera.elevation_deg, -89.9, 89.9) * std::numbers::pi / 180;

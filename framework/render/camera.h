@@ -5,6 +5,7 @@
 // with +z up and +x to the right (for an LPS CT: from anterior, head up, radiological
 // left-right). Azimuth turns the eye about z, positive elevation raises it towards +z.
 #include <array>
+#include <optional>
 #include <string>
 
 #include "framework/volume/volume.h"
@@ -16,7 +17,7 @@ using Vec3 = std::array<float, 3>;
 struct Camera {
   double azimuth_deg = 0, elevation_deg = 0;
   double zoom = 1;                  // 1: the whole volume fits the image height
-  std::array<double, 3> look_at{-1, -1, -1};  // mm in the volume frame; negative: the box centre
+  std::optional<std::array<double, 3>> look_at;  // mm in the volume frame; unset: the box centre
   bool perspective = false;
   double fov_deg = 30;              // vertical field of view, perspective only
 

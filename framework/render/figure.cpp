@@ -141,6 +141,10 @@ Image render_panel(const FigureReader& r, const YAML::Node& p, const std::string
   view.camera.elevation_deg = cam[1];
   view.camera.zoom = cam[2];
   view.camera.perspective = r.scalar<bool>(p, "perspective", false, "true or false");
+  if (p["look_at"]) {
+    auto at = r.numbers(p, "look_at", {}, 3);
+    view.camera.look_at = std::array<double, 3>{at[0], at[1], at[2]};
+  }
   view.background = rgb_of(r.numbers(p, "background", {0, 0, 0}, 3));
   auto clip = r.numbers(p, "clip", {0, 0, 0, 1, 1, 1}, 6);
   view.clip = {{float(clip[0]), float(clip[1]), float(clip[2])}, {float(clip[3]), float(clip[4]), float(clip[5])}};
@@ -212,7 +216,7 @@ std::string render_figure(const std::string& yaml_path, const std::string& out_d
   for (size_t i = 0; i < panels.size(); ++i) {
     const YAML::Node p = panels[i];
     r.keys(p, fmt::format("panels[{}]", i),
-           {"caption", "kind", "volume", "volume_is_map", "map", "tf", "strategy", "set", "camera", "perspective",
+           {"caption", "kind", "volume", "volume_is_map", "map", "tf", "strategy", "set", "camera", "look_at", "perspective",
             "background", "clip", "step", "at", "window", "level", "roi"});
     auto kind = r.scalar<std::string>(p, "kind", "render", "render or mpr");
     if (kind != "render" && kind != "mpr") r.fail(p["kind"], "kind", fmt::format("expected render or mpr, found '{}'", kind));

@@ -15,6 +15,7 @@
 //       strategy: stenosis                  # a registered tf plugin
 //       set: {delta: 1.0, t_constrict: 0.3} # its parameters
 //       camera: [0, 20, 1.0]                # azimuth, elevation (degrees), zoom
+//       look_at: [16, 16, 16]               # mm from the volume's first corner (default: its centre)
 //       perspective: false
 //       background: [0, 0, 0]
 //       clip: [0, 0, 0, 1, 1, 1]            # fractions of the extent

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "framework/util/error.h"
 
@@ -82,24 +81,6 @@ double mpr_pixel_for_height(const Geometry& g, int height) {
   double mm = 0;
   for (const auto& p : planes) mm = std::max(mm, g.size[p.row_axis] * g.spacing[p.row_axis]);
   return mm / std::max(1, height);
-}
-
-std::vector<int64_t> parse_integers(const std::string& text, size_t count, const std::string& what) {
-  std::vector<int64_t> v;
-  std::stringstream ss(text);
-  std::string item;
-  bool ok = true;
-  while (ok && std::getline(ss, item, ',')) {
-    size_t used = 0;
-    try {
-      v.push_back(std::stoll(item, &used));
-    } catch (const std::exception&) {
-    }
-    ok = used > 0 && used == item.size();
-  }
-  if (!ok || v.size() != count)
-    throw usage_error(what, fmt::format("expected {} comma-separated voxel indices, found '{}'", count, text));
-  return v;
 }
 
 Image render_mpr(const Volume<float>& volume, const MprOptions& o) {

@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "framework/render/image.h"
+#include "framework/render/number_list.h"
 #include "framework/volume/volume.h"
 
 namespace stenomap::render {
@@ -37,8 +38,5 @@ Rgb degree_color(float s_map);
 
 // The pixel size at which the MPR views are `height` pixels high.
 double mpr_pixel_for_height(const Geometry& g, int height);
-
-// Parses "a,b,c" (or six values for an ROI) as integers; a usage error names `what`.
-std::vector<int64_t> parse_integers(const std::string& text, size_t count, const std::string& what);
 
 }  // namespace stenomap::render

@@ -45,7 +45,7 @@ TEST_CASE("the centre ray passes through the look-at point in both projections")
     c.azimuth_deg = 37;
     c.elevation_deg = -12;
     c.perspective = perspective;
-    c.look_at = {3, 4, 5};
+    c.look_at = std::array<double, 3>{3, 4, 5};
     RayFrame f = ray_frame(c, cube(20, 0.5), 80, 60);
     Vec3 o, d;
     f.ray(0, 0, o, d);

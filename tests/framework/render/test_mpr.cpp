@@ -112,5 +112,6 @@ TEST_CASE("an MPR position outside the volume is refused naming --at") {
   CHECK_THROWS_WITH(render_mpr(anisotropic(), o), Catch::Contains("--at"));
   CHECK_THROWS_WITH(parse_integers("1,2", 3, "--at"), Catch::Contains("expected 3"));
   CHECK_THROWS_WITH(parse_integers("1,x,2", 3, "--at"), Catch::Contains("--at"));
+  CHECK_THROWS_WITH(parse_integers("1,2.5,2", 3, "--at"), Catch::Contains("voxel indices"));
   CHECK(parse_integers("1,-2,3", 3, "--at") == std::vector<int64_t>{1, -2, 3});
 }

@@ -56,6 +56,10 @@ TEST_CASE("stenomap render refuses bad input with one error line and no output")
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.output, Catch::Contains("--size"));
 
+  r = test::run_cli("render " + d.q("ct.mha") + " --tf " + d.q("tf.json") + " --clip 0,0,0,1,1 -o " + d.q("out.png"));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.output, Catch::Contains("--clip") && Catch::Contains("x0,y0,z0,x1,y1,z1"));
+
   r = test::run_cli("render " + d.q("ct.mha") + " --tf " + d.q("tf.json") + " --strategy stenosus -o " + d.q("out.png"));
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.output, Catch::Contains("stenosis"));
