@@ -115,3 +115,38 @@ TEST_CASE("the shipped figure files are well formed") {
     CHECK_THROWS_WITH(render_figure(e.path().string(), "/nonexistent/out", run), Catch::Contains("/nonexistent/"));
   }
 }
+
+namespace {
+Image crop(const Image& img, int x0, int y0, int w, int h) {
+  Image out(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) std::copy_n(img.pixel(x0 + x, y0 + y), 3, out.pixel(x, y));
+  return out;
+}
+}  // namespace
+
+// The data contract of experiments/figures: `stenomap phantom` and `stenomap map` make
+// the files the figure files name.
+TEST_CASE("the shipped three-stenosis figures render end to end from stenomap phantom and stenomap map") {
+  test::TempDir dir;
+  const std::string data = dir / "data";
+  auto r = test::run_cli("--quiet phantom three_stenoses -o '" + data + "'");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  r = test::run_cli("--quiet map '" + data + "/three_stenoses.mha' -o '" + data + "/three_stenoses.map.mha' --u8");
+  REQUIRE(r.exit_code == 0);
+  for (std::string fig : {"fig3_5_constriction_quantification", "fig3_6_opacity_modulation"}) {
+    r = test::run_cli("figure " STENOMAP_SOURCE_DIR "/experiments/figures/" + fig + ".yaml --backend cpu --data '" + data +
+                      "' -o '" + (dir / "fig") + "'");
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+  }
+  // Figure 3.6: 320-pixel panels after 8-pixel gaps under a 40-pixel title.
+  Image fig = read_png(dir / "fig/fig3_6_opacity_modulation.png");
+  REQUIRE(fig.width == 8 + 4 * (320 + 8));
+  Image delta_1 = crop(fig, 8 + 1 * 328, 40, 320, 320), delta_03 = crop(fig, 8 + 3 * 328, 40, 320, 320);
+  CHECK(test::non_background_pixels(delta_1, {0, 0, 0}) > 1000);
+  ImageDifference d = compare(delta_1, delta_03);
+  INFO("delta 1.0 against 0.3: " << d.describe());
+  CHECK(d.mean_abs > 1.0 / 255);  // the modulation makes the lumen visibly more transparent
+}
