@@ -29,6 +29,31 @@ struct IndexToPhysical {
   Vec3 operator()(double x, double y, double z) const { return origin + m * Vec3(x, y, z); }
 };
 
+// One voxel: the scene at its centre, or, where a boundary is within `band`, the mean
+// HU of k^3 sub-voxel points (partial volume) with the lumen mask by majority; the
+// labels are the centre's, or those of the lumen part when the centre is outside.
+PointSample sample_voxel(const SceneSampler& sampler, const IndexToPhysical& to_physical, int64_t x, int64_t y, int64_t z,
+                         int k, double band) {
+  PointSample v = sampler.at(to_physical(x, y, z));
+  if (k == 1 || v.boundary_mm >= band) return v;
+  double sum = 0;
+  int inside = 0;
+  for (int a = 0; a < k; ++a)
+    for (int b = 0; b < k; ++b)
+      for (int e = 0; e < k; ++e) {
+        const PointSample s = sampler.at(to_physical(x + (e + 0.5) / k - 0.5, y + (b + 0.5) / k - 0.5, z + (a + 0.5) / k - 0.5));
+        sum += s.hu;
+        inside += s.vessel_lumen;
+        if (s.vessel_lumen && v.segment == 0) {
+          v.segment = s.segment;
+          v.truth = s.truth;
+        }
+      }
+  v.hu = static_cast<float>(sum / (k * k * k));
+  v.vessel_lumen = 2 * inside >= k * k * k;
+  return v;
+}
+
 }  // namespace
 
 PhantomDataset rasterize_scene(const Scene& scene, uint64_t seed) {
@@ -50,37 +75,15 @@ PhantomDataset rasterize_scene(const Scene& scene, uint64_t seed) {
   tbb::parallel_for(int64_t{0}, g.size[2], [&](int64_t z) {
     for (int64_t y = 0; y < g.size[1]; ++y)
       for (int64_t x = 0; x < g.size[0]; ++x) {
-        const PointSample c = sampler.at(to_physical(x, y, z));
-        float hu = c.hu;
-        bool lumen = c.vessel_lumen;
-        uint8_t truth = c.truth;
-        uint16_t segment = c.segment;
-        if (k > 1 && c.boundary_mm < band) {  // partial volume: mean over k^3 sub-voxel points
-          double sum = 0;
-          int inside = 0;
-          for (int a = 0; a < k; ++a)
-            for (int b = 0; b < k; ++b)
-              for (int e = 0; e < k; ++e) {
-                const PointSample s =
-                    sampler.at(to_physical(x + (e + 0.5) / k - 0.5, y + (b + 0.5) / k - 0.5, z + (a + 0.5) / k - 0.5));
-                sum += s.hu;
-                inside += s.vessel_lumen;
-                if (s.vessel_lumen && segment == 0) {  // centre outside: label from the lumen part
-                  segment = s.segment;
-                  truth = s.truth;
-                }
-              }
-          hu = static_cast<float>(sum / (k * k * k));
-          lumen = 2 * inside >= k * k * k;
-        }
+        const PointSample v = sample_voxel(sampler, to_physical, x, y, z, k, band);
         const size_t i = d.image.index(x, y, z);
-        d.image[i] = hu;
-        d.vessel[i] = lumen;
-        d.truth[i] = truth;
-        d.segments[i] = segment;
-        if (c.plaque_of >= 0) {
-          plaque_voxels[c.plaque_of]++;
-          if (c.calcium) calcium_voxels[c.plaque_of]++;
+        d.image[i] = v.hu;
+        d.vessel[i] = v.vessel_lumen;
+        d.truth[i] = v.truth;
+        d.segments[i] = v.segment;
+        if (v.plaque_of >= 0) {
+          plaque_voxels[v.plaque_of]++;
+          if (v.calcium) calcium_voxels[v.plaque_of]++;
         }
       }
     progress.advance();

@@ -34,6 +34,9 @@ class SceneSampler {
   const std::vector<TubeModel>& tubes() const { return tubes_; }
 
  private:
+  // Background, heart shell and blobs at p; lowers boundary_mm to their nearest boundary.
+  double tissue_at(const Vec3& p, double& boundary_mm) const;
+  double region_hu(TubeRegion region, const TubeModel::Sample& s, double tissue_hu) const;
   const Scene& scene_;
   std::vector<uint8_t> labels_;
   std::vector<TubeModel> tubes_;

@@ -18,6 +18,10 @@ TEST_CASE("stenomap phantom writes the image, truth, vessel mask, segments and J
     CHECK(std::filesystem::exists(t / (std::string("out/blob_and_line") + ext)));
   auto help = test::run_cli("phantom --help");
   CHECK_THAT(help.output, Catch::Contains("Example:"));
+  auto list = test::run_cli("list phantoms");
+  for (const char* name : {"blob_and_line", "three_stenoses", "coronary_tree", "brain_tumor_like", "test9", "eval10", "challenge18",
+                           "noise_scale", "diameter_mm"})
+    CHECK_THAT(list.output, Catch::Contains(name));
   auto bench = test::run_cli("--quiet phantom three_stenoses --bench");
   CHECK(bench.exit_code == 0);
   CHECK_THAT(bench.output, Catch::Contains("bench: 1 dataset(s)"));
