@@ -67,20 +67,18 @@ EglContext::EglContext() {
   const EGLint context_attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
                                        EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
   EGLContext c = eglCreateContext(d, config, EGL_NO_CONTEXT, context_attributes);
-  if (c == EGL_NO_CONTEXT) {
-    eglTerminate(d);
-    fail("could not create an OpenGL 4.5 core context (the driver offers less than 4.5)");
-  }
+  if (c == EGL_NO_CONTEXT) fail("could not create an OpenGL 4.5 core context (the driver offers less than 4.5)");
   context_ = c;
   make_current();
   if (epoxy_gl_version() < 45) fail(fmt::format("OpenGL 4.5 is required, the driver offers {}", epoxy_gl_version() / 10.0));
 }
 
+// The display stays initialised: EGL displays are shared per process, and terminating
+// one would destroy the contexts of every other EglContext alive.
 EglContext::~EglContext() {
   EGLDisplay d = static_cast<EGLDisplay>(display_);
   eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-  if (context_) eglDestroyContext(d, static_cast<EGLContext>(context_));
-  eglTerminate(d);
+  eglDestroyContext(d, static_cast<EGLContext>(context_));
 }
 
 void EglContext::make_current() {

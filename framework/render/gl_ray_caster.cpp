@@ -172,7 +172,11 @@ struct GlRayCaster::State {
 GlRayCaster::GlRayCaster() : state_(std::make_unique<State>()) { glCreateVertexArrays(1, &state_->vao); }
 
 GlRayCaster::~GlRayCaster() {
-  state_->context.make_current();
+  try {
+    state_->context.make_current();
+  } catch (const Error&) {
+    return;  // the context goes with its objects
+  }
   state_->release_scene();
   glDeleteVertexArrays(1, &state_->vao);
 }

@@ -158,3 +158,15 @@ TEST_CASE("the GL backend reports a 4.5 context") {
   auto r = make_renderer(Backend::Gl);
   CHECK_THAT(r->describe(), Catch::Contains("4."));
 }
+
+TEST_CASE("two GL renderers alive at once both render, and one outlives the other") {
+  auto first = make_renderer(Backend::Gl);
+  first->load(tube_scene());
+  Image before = first->render(small_view());
+  {
+    auto second = make_renderer(Backend::Gl);
+    second->load(tube_scene());
+    CHECK(compare(second->render(small_view()), before).max_abs == 0);
+  }
+  CHECK(compare(first->render(small_view()), before).max_abs == 0);
+}
