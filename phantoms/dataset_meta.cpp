@@ -95,7 +95,9 @@ nlohmann::json describe_dataset(const Scene& scene, const SceneSampler& sampler,
                             {"of_interest", t.of_interest},
                             {"length_mm", round_to(length, 3)},
                             {"diameter_start_mm", 2 * t.radius_start},
-                            {"diameter_end_mm", 2 * t.radius_end}});
+                            {"diameter_end_mm", 2 * t.radius_end},
+                            {"lumen_hu_start", round_to(t.hu_start, 1)},
+                            {"lumen_hu_end", round_to(t.hu_end, 1)}});
     for (const auto& seg : t.segments) {
       double grade = 0;
       for (const auto& st : scene.stenoses)

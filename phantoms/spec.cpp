@@ -19,7 +19,7 @@ namespace {
 
 const std::vector<std::string> kDatasetKeys{"name",     "template", "size",     "spacing", "origin",
                                             "background_hu", "heart", "blobs", "tubes", "vessels",
-                                            "stenoses", "imaging",  "plaque"};
+                                            "stenoses", "imaging",  "plaque", "contrast_hu"};
 const std::vector<std::string> kTubeKeys{"name", "parent", "parent_at", "centreline", "radius_mm", "lumen_hu", "segments"};
 const std::vector<std::string> kCentrelineKeys{"type", "from",    "to",    "points",       "start",        "axis",
                                                "radius_mm", "pitch_mm", "turns", "amplitude_mm", "wavelength_mm"};
@@ -46,6 +46,7 @@ class SpecParser {
     for (const auto& st : list(n, "stenoses")) s.stenoses.push_back(stenosis(st, s));
     if (n["imaging"]) imaging(n["imaging"], s.imaging);
     if (n["plaque"]) plaque(n["plaque"], s.plaque);
+    if (n["contrast_hu"]) set_contrast(s, r_.number(n["contrast_hu"], "contrast_hu", 150, 1000));
     return s;
   }
 
@@ -272,6 +273,17 @@ class SpecParser {
     // §3.6.1: calcification is >= 130 HU; non-calcified plaque is below it.
     if (n["noncalcified_hu"]) p.noncalcified_hu = r_.number(n["noncalcified_hu"], "noncalcified_hu", -100, 129);
     if (n["calcium_hu"]) p.calcium_hu = r_.number(n["calcium_hu"], "calcium_hu", 130, 3071);
+  }
+
+  // Rescales the iodine enhancement of the blood pool (every tube, blob and the heart
+  // cavity) so that a 430 HU aorta becomes `aorta_hu`:
+  //   h' = 40 + (h - 40) (aorta_hu - 40) / (430 - 40),  40 HU being unenhanced blood.
+  static void set_contrast(Scene& s, double aorta_hu) {
+    constexpr double kBlood = 40, kReferenceAorta = 430;
+    auto rescale = [&](double h) { return kBlood + (h - kBlood) * (aorta_hu - kBlood) / (kReferenceAorta - kBlood); };
+    for (auto& t : s.tubes) t.hu_start = rescale(t.hu_start), t.hu_end = rescale(t.hu_end);
+    for (auto& b : s.blobs) b.hu = rescale(b.hu);
+    if (s.heart) s.heart->cavity_hu = rescale(s.heart->cavity_hu);
   }
 
   const YamlReader& r_;

@@ -1,6 +1,7 @@
 # challenge18: eighteen CCTA-like datasets with per-segment reference grades, for sensitivity/PPV like Table 3.4
 # Segments with < 50 % and >= 50 % stenoses and two occlusions (100 %, flat profile);
 # each dataset's JSON gives every segment's reference grade (the largest stenosis in it).
+# Aortic enhancement varies from 340 to 520 HU between scans.
 datasets:
   - name: challenge18_01
     template: left_coronary
@@ -11,6 +12,7 @@ datasets:
       - {vessel: LCX, segment: 13, at: 0.5, obstruction: 0.3, length_mm: 4, plaque: calcified, eccentricity: 0.6}
   - name: challenge18_02
     template: left_coronary
+    contrast_hu: 360
     spacing: [0.33, 0.33, 0.45]
     imaging: {noise_hu: 22, blur_mm: 0.35}
     stenoses:
@@ -32,6 +34,7 @@ datasets:
       - {vessel: D1, at: 0.4, obstruction: 0.2, length_mm: 4, plaque: noncalcified}
   - name: challenge18_05
     template: left_coronary
+    contrast_hu: 500
     spacing: [0.35, 0.35, 0.45]
     imaging: {noise_hu: 26, blur_mm: 0.4}
     stenoses:
@@ -58,6 +61,7 @@ datasets:
       - {vessel: RCA, segment: 2, at: 0.5, obstruction: 0.5, length_mm: 5, plaque: mixed, eccentricity: 0.5}
   - name: challenge18_09
     template: left_coronary
+    contrast_hu: 340
     spacing: [0.34, 0.34, 0.45]
     imaging: {noise_hu: 23, blur_mm: 0.4}
     stenoses:
@@ -77,6 +81,7 @@ datasets:
       - {vessel: RCA, segment: 3, at: 0.5, obstruction: 0.7, length_mm: 6, plaque: mixed, eccentricity: 0.4}
   - name: challenge18_12
     template: left_coronary
+    contrast_hu: 460
     spacing: [0.31, 0.31, 0.45]
     imaging: {noise_hu: 21, blur_mm: 0.35}
     stenoses:
@@ -90,6 +95,7 @@ datasets:
       - {vessel: LAD, segment: 7, at: 0.6, obstruction: 0.3, length_mm: 4, plaque: calcified, eccentricity: 0.5}
   - name: challenge18_14
     template: right_coronary
+    contrast_hu: 380
     spacing: [0.34, 0.34, 0.45]
     imaging: {noise_hu: 26, blur_mm: 0.45}
     stenoses:
@@ -110,6 +116,7 @@ datasets:
       - {vessel: LCX, segment: 13, at: 0.4, obstruction: 0.2, length_mm: 4, plaque: noncalcified}
   - name: challenge18_17
     template: right_coronary
+    contrast_hu: 520
     spacing: [0.33, 0.33, 0.45]
     imaging: {noise_hu: 22, blur_mm: 0.35}
     stenoses:

@@ -1,6 +1,6 @@
 # eval10: ten CCTA-like datasets like Table 3.3, one per row (locations, grades, plaque types)
-# Pixel size 0.30-0.42 mm and 0.45 mm slices as in §3.6.1. A few < 50 % stenoses are
-# added as distractors; they are in the JSON with label 0.
+# Pixel size 0.30-0.42 mm and 0.45 mm slices as in §3.6.1; aortic enhancement 350-480 HU.
+# A few < 50 % stenoses are added as distractors; they are in the JSON with label 0.
 datasets:
   - name: eval10_01  # proximal LAD 80 %, non-calcified and calcified plaques
     template: left_coronary
@@ -17,6 +17,7 @@ datasets:
       - {vessel: LCX, segment: 11, at: 0.5, obstruction: 0.5, length_mm: 5, plaque: calcified, eccentricity: 0.4}
   - name: eval10_03  # proximal LAD 70 %, calcified plaque
     template: left_coronary
+    contrast_hu: 380
     spacing: [0.38, 0.38, 0.45]
     stenoses:
       - {vessel: LAD, segment: 6, at: 0.55, obstruction: 0.7, length_mm: 5, plaque: calcified, eccentricity: 0.6}
@@ -34,6 +35,7 @@ datasets:
       - {vessel: LAD, segment: 6, at: 0.5, obstruction: 0.8, length_mm: 6, plaque: mixed, eccentricity: 0.4}
   - name: eval10_06  # proximal LAD 80 %, mixed plaque
     template: left_coronary
+    contrast_hu: 480
     spacing: [0.42, 0.42, 0.45]
     imaging: {noise_hu: 30, blur_mm: 0.5}
     stenoses:
@@ -53,6 +55,7 @@ datasets:
       - {vessel: LCX, segment: 13, at: 0.45, obstruction: 0.7, length_mm: 5, plaque: mixed, eccentricity: 0.5}
   - name: eval10_09  # proximal to mid LAD 80 %, non-calcified plaque
     template: left_coronary
+    contrast_hu: 350
     spacing: [0.37, 0.37, 0.45]
     stenoses:
       - {vessel: LAD, segment: 6, at: 0.9, obstruction: 0.8, length_mm: 12, plaque: noncalcified, profile: flat, eccentricity: 0.3}

@@ -1,6 +1,7 @@
 # test9: nine CCTA-like datasets for the parameter studies of §3.6.5 (window sizes, thresholds)
 # Coronary diameters of 9-15 voxels proximally (Table 3.2 at 0.30-0.42 mm spacing),
-# every plaque type, grades from 30 % to 90 %, noise 20-30 HU, PSF sigma 0.35-0.5 mm.
+# every plaque type, grades from 30 % to 90 %, noise 20-30 HU, PSF sigma 0.35-0.5 mm,
+# aortic enhancement 340-500 HU.
 datasets:
   - name: test9_01
     template: left_coronary
@@ -10,6 +11,7 @@ datasets:
       - {vessel: LCX, segment: 13, at: 0.4, obstruction: 0.3, length_mm: 4, plaque: mixed}
   - name: test9_02
     template: left_coronary
+    contrast_hu: 360
     spacing: [0.30, 0.30, 0.45]
     imaging: {noise_hu: 22, blur_mm: 0.35}
     stenoses:
@@ -30,6 +32,7 @@ datasets:
       - {vessel: LAD, segment: 8, at: 0.3, obstruction: 0.5, length_mm: 4, plaque: noncalcified, profile: flat}
   - name: test9_05
     template: right_coronary
+    contrast_hu: 500
     spacing: [0.33, 0.33, 0.45]
     imaging: {noise_hu: 20}
     stenoses:
@@ -49,6 +52,7 @@ datasets:
       - {vessel: LCX, segment: 13, at: 0.5, obstruction: 0.8, length_mm: 6, plaque: noncalcified, profile: gaussian}
   - name: test9_08
     template: right_coronary
+    contrast_hu: 340
     spacing: [0.40, 0.40, 0.45]
     stenoses:
       - {vessel: RCA, segment: 2, at: 0.3, obstruction: 0.7, length_mm: 5, plaque: calcified}

@@ -119,3 +119,16 @@ stenoses:
   CHECK(d.image(0, 0, 40) > 300);
   CHECK(d.vessel(0, 0, 40) == 0);
 }
+
+TEST_CASE("contrast_hu rescales the enhancement of the whole blood pool", "[phantoms][spec]") {
+  const auto plain = phantoms::parse_spec("name: a\ntemplate: left_coronary\n", "a.yaml", 1).front();
+  const auto low = phantoms::parse_spec("name: a\ntemplate: left_coronary\ncontrast_hu: 340\n", "a.yaml", 1).front();
+  REQUIRE(plain.tubes.size() == low.tubes.size());
+  // The aorta (420 to 440 HU, mean 430) becomes 340 HU on average; 40 HU blood is the fixed point.
+  CHECK((low.tubes[0].hu_start + low.tubes[0].hu_end) / 2 == Approx(340));
+  for (size_t i = 0; i < plain.tubes.size(); ++i)
+    CHECK(low.tubes[i].hu_start - 40 == Approx((plain.tubes[i].hu_start - 40) * 300 / 390));
+  CHECK(low.heart->cavity_hu < plain.heart->cavity_hu);
+  CHECK(low.heart->myocardium_hu == plain.heart->myocardium_hu);
+  CHECK(low.blobs[0].hu < plain.blobs[0].hu);
+}
