@@ -15,6 +15,7 @@ namespace {
 
 struct ExploreArgs {
   std::string volume, config, out, truth;
+  bool csv = false;
 };
 
 // The volume (and its truth) from a file, or from the config's built-in phantom.
@@ -40,6 +41,7 @@ texture::ExploreInput load_input(const ExploreArgs& a, const texture::ExploreCon
 
 int run_explore(const ExploreArgs& a) {
   texture::ExploreConfig config = texture::load_explore_config(a.config);
+  config.write_csv = a.csv;
   texture::ExploreInput input = load_input(a, config);
   nlohmann::json s = texture::run_exploration(input, config, a.out);
   fmt::print("{}: {} voxels analysed, {} selected\n", input.source, s["feature_voxels"].get<size_t>(),
@@ -62,6 +64,7 @@ Command explore_command(CLI::App& parent) {
   app->add_option("--config", a->config, "Explore config YAML (schema: methods/texture/explore_config.h)")->required();
   app->add_option("-o,--output", a->out, "Output folder")->required();
   app->add_option("--truth", a->truth, "Label volume of the region to find (non-zero); adds Dice to summary.json");
+  app->add_flag("--csv", a->csv, "Also write the feature table as features.csv (voxel, x, y, z, features)");
   return {app, [a] { return run_explore(*a); }};
 }
 

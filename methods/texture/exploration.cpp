@@ -177,6 +177,10 @@ nlohmann::json run_exploration(const ExploreInput& in, const ExploreConfig& c, c
     summary["dice_tf1d"] = dice(tf1d_mask(in.image, c.tf1d), *in.truth);
   }
   summary["outputs"] = {"features.sft", "pcp.png", "selection.mha", "mpr.png", "render.png", "summary.json"};
+  if (c.write_csv) {
+    write_feature_csv(table, path("features.csv"), c.resolved());
+    summary["outputs"].push_back("features.csv");
+  }
   write_result_json(path("summary.json"), summary, c.resolved());
   return summary;
 }

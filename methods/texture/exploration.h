@@ -8,6 +8,7 @@
 //   mpr.png        axial, coronal, sagittal slices with the selection and the ROI cube
 //   render.png     the volume through the `multidim` strategy
 //   summary.json   counts, clusters, timings, and Dice against the truth when given
+//   features.csv   the table as CSV, when config.write_csv
 #include <optional>
 #include <string>
 

@@ -82,6 +82,7 @@ struct ExploreConfig {
   render::TransferFunction1D tf1d;
   FeatureOptions features;
   bool cache = true;
+  bool write_csv = false;  // features.csv besides features.sft (`--csv`)
   PcpLayout pcp;
   SelectionSpec selection;
   std::array<float, 3> highlight{1, 0, 0};

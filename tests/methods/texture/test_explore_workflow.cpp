@@ -39,10 +39,11 @@ render: {width: 96, height: 96, backend: cpu}
 pcp: {width: 600, height: 300, bins: 64}
 )";
 
-nlohmann::json explore(const test::TempDir& dir, const std::string& name, const std::string& selection) {
+nlohmann::json explore(const test::TempDir& dir, const std::string& name, const std::string& selection,
+                       const std::string& flags = "") {
   test::write_file(dir / (name + ".yaml"), kCommon + selection);
   auto r = test::run_cli("--quiet explore " + (dir / "head.mha") + " --truth " + (dir / "head.truth.mha") +
-                         " --config " + (dir / (name + ".yaml")) + " -o " + (dir / name));
+                         " --config " + (dir / (name + ".yaml")) + " -o " + (dir / name) + " " + flags);
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   for (const char* f : {"pcp.png", "selection.mha", "mpr.png", "render.png", "summary.json", "features.sft"})
@@ -66,17 +67,21 @@ TEST_CASE("the 1D TF alone cannot separate the textured region; brushing std and
   REQUIRE(brush["provenance"]["config"]["selection"]["method"] == "brush");
 }
 
-TEST_CASE("explore reuses its cached features and writes the same selection again", "[explore][workflow]") {
+TEST_CASE("explore reuses its cached features, writes the same selection again and the table as CSV on request", "[explore][workflow]") {
   test::TempDir dir;
   write_head(dir);
   std::string sel = "selection: {method: roi, roi: {min: [14, 10, 12], max: [30, 26, 28], unit: voxels}}\n";
   nlohmann::json first = explore(dir, "roi", sel);
   std::string labels = test::read_file(dir / "roi/selection.mha");
-  nlohmann::json again = explore(dir, "roi", sel);
+  nlohmann::json again = explore(dir, "roi", sel, "--csv");
   REQUIRE(first["features"]["cached"] == false);
   REQUIRE(again["features"]["cached"] == true);
   REQUIRE(again["selected_voxels"] == first["selected_voxels"]);
   REQUIRE(test::read_file(dir / "roi/selection.mha") == labels);
+  std::string csv = test::read_file(dir / "roi/features.csv");
+  REQUIRE(csv.find("\nvoxel,x,y,z,radius,mean,std,energy,contrast,correlation,homogeneity,entropy,idm\n") !=
+          std::string::npos);
+  REQUIRE(size_t(std::count(csv.begin(), csv.end(), '\n')) == again["feature_voxels"].get<size_t>() + 2);
 }
 
 TEST_CASE("explore refuses a truth on another grid in one line", "[explore][workflow]") {
