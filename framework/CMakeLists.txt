@@ -22,7 +22,10 @@ target_link_libraries(stenomap_config PUBLIC stenomap_registry PRIVATE yaml-cpp)
 add_library(stenomap_io STATIC io/image_io.cpp)
 target_link_libraries(stenomap_io PUBLIC stenomap_volume ${ITK_LIBRARIES})
 
-set_property(GLOBAL APPEND PROPERTY STENOMAP_CLI_LIBS stenomap_io stenomap_config)
+add_library(stenomap_sweep STATIC sweep/sweep_plan.cpp sweep/sweep_runner.cpp)
+target_link_libraries(stenomap_sweep PUBLIC stenomap_config stenomap_volume)
+
+set_property(GLOBAL APPEND PROPERTY STENOMAP_CLI_LIBS stenomap_io stenomap_config stenomap_sweep)
 
 # The renderer core (OpenGL/EGL and the CPU reference) lives in its own folder.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)

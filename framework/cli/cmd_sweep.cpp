@@ -1,0 +1,38 @@
+// stenomap sweep <exp.yaml> -o <dir> [--dry-run] [--resume] [--shard i/N]
+#include <fmt/format.h>
+
+#include "framework/cli/command.h"
+#include "framework/cli/sweep_backend.h"
+#include "framework/config/experiment.h"
+#include "framework/util/error.h"
+
+namespace stenomap::cli {
+
+Command sweep_command(CLI::App& parent) {
+  auto* app = parent.add_subcommand("sweep", "Run an experiment's parameter sweep over its datasets and score every point");
+  set_example(app, "stenomap sweep experiments/table3_8.yaml -o out/table3_8");
+  struct Opts {
+    std::string config, out, shard;
+    bool dry_run = false, resume = false;
+  };
+  auto o = std::make_shared<Opts>();
+  app->add_option("experiment", o->config, "Experiment YAML")->required();
+  app->add_option("-o,--output", o->out, "Output folder (results.jsonl, results.csv, summary.json, table.md)");
+  app->add_flag("--dry-run", o->dry_run, "Validate and print the plan (datasets x points); run nothing");
+  app->add_flag("--resume", o->resume, "Continue an interrupted sweep in the same folder");
+  app->add_option("--shard", o->shard, "Run the i-th of N deterministic blocks of the (dataset, point) pairs, i/N");
+  return {app, [o] {
+            Experiment ex = load_experiment(o->config);
+            if (o->out.empty() && !o->dry_run) throw usage_error("-o", "an output folder is required (or use --dry-run)");
+            SweepOptions opt{o->out, o->resume, Shard::parse(o->shard), o->dry_run};
+            SweepSummary s = run_experiment(ex, opt);
+            if (!o->dry_run)
+              fmt::print("{}: {} rows ({} run now) over {} datasets x {} points, {} Hessian computations, {:.1f} s -> {}\n",
+                         ex.name, s.rows, s.rows_run, s.datasets, s.points, s.hessian_computations, s.wall_s, o->out);
+            return 0;
+          }};
+}
+
+STENOMAP_REGISTER_COMMAND(sweep, 30, sweep_command);
+
+}  // namespace stenomap::cli

@@ -1,0 +1,13 @@
+#pragma once
+// The CLI's wiring of the sweep runner to the registry's plugins: phantoms (or image
+// files) as datasets, measures with a per-dataset eigen-field cache, scorers.
+#include "framework/sweep/sweep_runner.h"
+
+namespace stenomap::cli {
+
+SweepBackend plugin_sweep_backend();
+
+// Runs an experiment into `opt.out_dir` and writes its table (table.md, table.csv).
+SweepSummary run_experiment(const Experiment& ex, const SweepOptions& opt);
+
+}  // namespace stenomap::cli

@@ -1,0 +1,147 @@
+#include "framework/sweep/sweep_runner.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "framework/util/atomic_file.h"
+#include "framework/util/error.h"
+#include "framework/util/progress.h"
+#include "framework/util/provenance.h"
+#include "framework/util/results.h"
+
+namespace fs = std::filesystem;
+
+namespace stenomap {
+
+nlohmann::json SweepSummary::to_json() const {
+  return {{"points", points},   {"datasets", datasets}, {"rows", rows}, {"rows_run", rows_run},
+          {"hessian_computations", hessian_computations}, {"wall_s", wall_s}};
+}
+
+std::string describe_plan(const Experiment& ex, const std::vector<std::string>& names, const std::vector<SweepPoint>& points) {
+  std::ostringstream s;
+  s << fmt::format("experiment {}: {} datasets x {} points = {} runs, measure {}{}\n", ex.name, names.size(), points.size(),
+                   names.size() * points.size(), ex.pipeline.plugin, ex.has_scoring ? ", scorer " + ex.scoring.plugin : "");
+  s << "datasets: " << fmt::format("{}", fmt::join(names, ", ")) << "\n";
+  for (const auto& p : points) s << "  " << p.id << " " << p.values.dump() << "\n";
+  return s.str();
+}
+
+std::vector<nlohmann::json> read_result_rows(const std::string& path) {
+  std::vector<nlohmann::json> rows;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    try {
+      rows.push_back(nlohmann::json::parse(line));
+    } catch (const nlohmann::json::parse_error&) {
+      if (in.peek() != EOF) throw runtime_error(path, "corrupt row in the middle of the file");
+      // a torn last line from an interrupted run: dropped, its pair runs again
+    }
+  }
+  return rows;
+}
+
+void write_sweep_outputs(const std::string& dir, std::vector<nlohmann::json> rows, const SweepSummary& summary,
+                         const nlohmann::json& config) {
+  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
+    return std::make_pair(a["dataset_index"].template get<size_t>(), a["point_index"].template get<size_t>()) <
+           std::make_pair(b["dataset_index"].template get<size_t>(), b["point_index"].template get<size_t>());
+  });
+  // Rewrite results.jsonl in canonical order so that merged shards equal a single run.
+  std::string text;
+  for (const auto& r : rows) text += r.dump() + "\n";
+  write_text_atomically((fs::path(dir) / "results.jsonl").string(), text);
+  write_result_csv((fs::path(dir) / "results.csv").string(), rows, config);
+  write_result_json((fs::path(dir) / "summary.json").string(), summary.to_json(), config);
+}
+
+SweepSummary run_sweep(const Experiment& ex, const SweepBackend& backend, const SweepOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<SweepPoint> points = expand_points(ex);
+
+  // Datasets are loaded (phantoms generated) up front, so the plan can name them, and
+  // each is freed once its points are done.
+  struct Entry {
+    size_t spec;
+    size_t within;
+  };
+  std::vector<std::vector<SweepDataset>> loaded(ex.datasets.size());
+  std::vector<std::string> names;
+  std::vector<Entry> entries;
+  for (size_t s = 0; s < ex.datasets.size(); ++s) {
+    loaded[s] = backend.load(ex.datasets[s], ex.seed);
+    for (size_t k = 0; k < loaded[s].size(); ++k) {
+      names.push_back(loaded[s][k].name);
+      entries.push_back({s, k});
+    }
+  }
+  if (opt.dry_run) {
+    std::fputs(describe_plan(ex, names, points).c_str(), stdout);
+    return {points.size(), names.size(), 0, 0, 0, 0};
+  }
+
+  ensure_directory(opt.out_dir);
+  const std::string jsonl = (fs::path(opt.out_dir) / "results.jsonl").string();
+  std::set<std::pair<size_t, size_t>> done;
+  std::vector<nlohmann::json> rows;
+  if (fs::exists(jsonl)) {
+    if (!opt.resume) throw usage_error(jsonl, "exists; continue it with --resume or choose another -o folder");
+    rows = read_result_rows(jsonl);
+    for (const auto& r : rows) done.insert({r["dataset_index"].get<size_t>(), r["point_index"].get<size_t>()});
+    // Drop a torn tail so appends start on a fresh line.
+    std::string text;
+    for (const auto& r : rows) text += r.dump() + "\n";
+    write_text_atomically(jsonl, text);
+  }
+  std::ofstream out(jsonl, std::ios::app);
+  if (!out) throw runtime_error(jsonl, "cannot open for appending");
+
+  SweepSummary summary{points.size(), names.size(), 0, 0, 0, 0};
+  const size_t pairs = names.size() * points.size();
+  Progress progress("sweep " + ex.name, static_cast<int64_t>(pairs));
+  for (size_t d = 0; d < entries.size(); ++d) {
+    const SweepDataset& ds = loaded[entries[d].spec][entries[d].within];
+    std::shared_ptr<void> cache = backend.make_cache();
+    std::string last_key;
+    Volume<float> map;
+    for (const SweepPoint& p : points) {
+      const size_t pair = d * points.size() + p.index;
+      progress.advance();
+      if (!opt.shard.contains(pair, pairs) || done.count({d, p.index})) continue;
+      const std::string key = pipeline_key(p);
+      if (key != last_key) {
+        map = backend.measure(ds, ex.pipeline.plugin, p.pipeline, cache);
+        last_key = key;
+      }
+      nlohmann::json row{{"dataset", ds.name}, {"dataset_index", d}, {"point", p.id}, {"point_index", p.index}};
+      for (const auto& [k, v] : p.values.items()) row[k] = v;
+      if (ex.has_scoring) {
+        const nlohmann::json metrics = backend.score(map, ds, ex.scoring.plugin, p.scoring);
+        for (const auto& [k, v] : metrics.items()) row[k] = v;
+      }
+      out << row.dump() << "\n";
+      out.flush();  // a killed run loses at most the row being written
+      rows.push_back(std::move(row));
+      ++summary.rows_run;
+    }
+    summary.hessian_computations += backend.computations(cache);
+    loaded[entries[d].spec][entries[d].within] = SweepDataset{};  // free the voxels
+  }
+  out.close();
+  progress.finish();
+  summary.rows = rows.size();
+  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  write_sweep_outputs(opt.out_dir, rows, summary, ex.resolved());
+  return summary;
+}
+
+}  // namespace stenomap

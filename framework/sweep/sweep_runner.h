@@ -1,0 +1,77 @@
+#pragma once
+// The sweep runner: every (dataset, point) pair of an experiment, in dataset-major
+// order so that each dataset is loaded once and its eigen fields are computed once per
+// (sigma, window) and reused for every threshold (the backend's per-dataset cache);
+// points that differ only in scoring reuse the map. Datasets run one after another;
+// each measure is multi-threaded inside.
+//
+// Output folder:
+//   results.jsonl  one JSON row per (dataset, point), appended and flushed as it is done
+//   results.csv    the same rows as CSV (written at the end)
+//   summary.json   points, datasets, rows, hessian_computations, wall_s, provenance
+// An interrupted sweep continues with resume = true: finished rows are kept, a torn
+// last line is dropped, and only missing pairs run.
+//
+// The runner knows no method, phantom or scorer: the CLI wires a SweepBackend to the
+// registry's plugins.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "framework/config/experiment.h"
+#include "framework/sweep/sweep_plan.h"
+#include "framework/volume/volume.h"
+
+namespace stenomap {
+
+struct SweepDataset {
+  std::string name;
+  Volume<float> image;
+  Volume<uint8_t> truth;      // may be empty
+  Volume<uint16_t> segments;  // may be empty
+  nlohmann::json grades;      // may be null
+};
+
+struct SweepBackend {
+  // The datasets one entry of `datasets:` stands for.
+  std::function<std::vector<SweepDataset>(const DatasetSpec&, int64_t seed)> load;
+  // An opaque per-dataset cache (eigen fields) and how many Hessians it computed.
+  std::function<std::shared_ptr<void>()> make_cache;
+  std::function<size_t(const std::shared_ptr<void>&)> computations;
+  std::function<Volume<float>(const SweepDataset&, const std::string& measure, const ParamSet&, const std::shared_ptr<void>&)>
+      measure;
+  // Flat metrics of one map (E_FP, E_FN, sensitivity, ...).
+  std::function<nlohmann::json(const Volume<float>& map, const SweepDataset&, const std::string& scorer, const ParamSet&)>
+      score;
+};
+
+struct SweepOptions {
+  std::string out_dir;
+  bool resume = false;
+  Shard shard;
+  bool dry_run = false;
+};
+
+struct SweepSummary {
+  size_t points = 0, datasets = 0, rows = 0, rows_run = 0, hessian_computations = 0;
+  double wall_s = 0;
+  nlohmann::json to_json() const;
+};
+
+// The plan as text (datasets x points), for --dry-run.
+std::string describe_plan(const Experiment& ex, const std::vector<std::string>& dataset_names,
+                          const std::vector<SweepPoint>& points);
+
+SweepSummary run_sweep(const Experiment& ex, const SweepBackend& backend, const SweepOptions& opt);
+
+// Reads results.jsonl (dropping a torn last line).
+std::vector<nlohmann::json> read_result_rows(const std::string& jsonl_path);
+
+// Rows sorted by (dataset_index, point_index) -> results.csv and summary.json in `dir`.
+void write_sweep_outputs(const std::string& dir, std::vector<nlohmann::json> rows, const SweepSummary& summary,
+                         const nlohmann::json& config);
+
+}  // namespace stenomap
