@@ -2,6 +2,7 @@
 
 #include "framework/registry/registry.h"
 #include "framework/render/classification.h"
+#include "framework/util/conventions.h"
 #include "framework/util/error.h"
 
 namespace stenomap::tf {
@@ -61,7 +62,7 @@ STENOMAP_REGISTER_PLUGIN(
     (PluginInfo{PluginKind::TransferFunction, "stenosis",
                 "stenosis-based classification with opacity modulation, eqs. (3.12)-(3.14)",
                 {float_param("delta", 1.0, 0.0, 1.0, "", "modulation base: alpha *= delta + (1 - delta) S_map (3.14)"),
-                 float_param("t_constrict", 0.3, 0.0, 1.0, "", "S_map above this is drawn in the constriction colour (3.12)"),
+                 float_param("t_constrict", kDefaultTConstrict, 0.0, 1.0, "", "S_map above this is drawn in the constriction colour (3.12)"),
                  float_list_param("constrict_color", {0.0, 0.0, 1.0}, 0.0, 1.0, "",
                                   "C_constrict, r,g,b (blue as in Figure 3.9)")}}),
     TransferFunctionFactory(make_stenosis));

@@ -6,11 +6,12 @@
 #include <array>
 
 #include "framework/render/transfer_function.h"
+#include "framework/util/conventions.h"
 
 namespace stenomap::tf {
 
 struct StenosisClassification {
-  float delta = 1.0f, t_constrict = 0.3f;
+  float delta = 1.0f, t_constrict = float(kDefaultTConstrict);
   std::array<float, 3> constrict_color{0, 0, 1};
 
   render::Rgba operator()(render::Rgba tf, float s_map) const;

@@ -99,3 +99,9 @@ TEST_CASE("tf1d and stenosis with delta = 1 and T_constrict = 1 render the same 
   Image b = render_with(Backend::Cpu, scene_with(stenosis(1.0, 1.0)), small_view());
   CHECK(compare(a, b).max_abs == 0);
 }
+
+TEST_CASE("the stenosis strategy's default T_constrict is the one the scorers use") {
+  ParamSet defaults(Registry::instance().get(PluginKind::TransferFunction, "stenosis").params);
+  CHECK(defaults.get_float("t_constrict") == kDefaultTConstrict);
+  CHECK(tf::StenosisClassification{}.t_constrict == float(kDefaultTConstrict));
+}
