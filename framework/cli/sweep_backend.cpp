@@ -102,8 +102,7 @@ SweepSummary run_experiment(const Experiment& ex, const SweepOptions& opt) {
   SweepSummary s = run_sweep(ex, plugin_sweep_backend(), opt);
   if (opt.dry_run) return s;
   auto rows = read_result_rows((fs::path(opt.out_dir) / "results.jsonl").string());
-  std::string column = ex.outputs.table_column;
-  if (column.empty()) column = ex.axes.empty() ? "dataset" : (ex.axes.front().target == "scoring" ? "scoring." : "") + ex.axes.front().param;
+  const std::string column = ex.outputs.table_column.empty() ? "dataset" : ex.outputs.table_column;
   write_table(opt.out_dir, experiment_table(ex.description.empty() ? ex.name : ex.description, rows, column, ex.outputs.table_rows));
   return s;
 }

@@ -1,0 +1,95 @@
+// The sweep end to end through the CLI on small built-in phantoms: Hessians computed
+// once per dataset for a threshold sweep, resume after a kill, shards merged.
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include "framework/sweep/sweep_runner.h"
+#include "framework/util/results.h"
+#include "tests/support.h"
+
+using namespace stenomap;
+
+namespace {
+
+const char* kExperiment = R"(name: sweep_cli_test
+datasets:
+  - {phantom: three_stenoses}
+  - {phantom: blob_and_line}
+pipeline: {measure: stenosis_map}
+scoring: {scorer: regions}
+sweep:
+  axes:
+    - {param: T_blob, values: [0.3, 0.35, 0.4]}
+    - {param: scoring.threshold, values: [0.2, 0.3]}
+outputs: {table: {column: T_blob, rows: [E_FP, E_FN]}}
+)";
+
+// Rows without anything that may differ between runs of the same config.
+std::vector<nlohmann::json> rows_of(const std::string& dir) { return read_result_rows(dir + "/results.jsonl"); }
+
+}  // namespace
+
+TEST_CASE("a threshold sweep computes each dataset's Hessians once and writes every row", "[sweep][cli]") {
+  test::TempDir t;
+  test::write_file(t / "exp.yaml", kExperiment);
+  auto r = test::run_cli("--quiet sweep " + (t / "exp.yaml") + " -o " + (t / "out"));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  auto summary = read_json(t / "out/summary.json");
+  CHECK(summary["points"] == 6);
+  CHECK(summary["datasets"] == 2);
+  CHECK(summary["rows"] == 12);
+  // Two passes (tube and constriction scales) per dataset, whatever the thresholds.
+  CHECK(summary["hessian_computations"] == 4);
+  auto rows = rows_of(t / "out");
+  REQUIRE(rows.size() == 12);
+  CHECK(rows[0]["dataset"] == "three_stenoses");
+  CHECK(rows[0].contains("E_FP"));
+  CHECK(test::read_file(t / "out/table.md").find("| T_blob | 0.3 | 0.35 | 0.4 |") != std::string::npos);
+  // A second run into the same folder is refused unless resumed.
+  auto again = test::run_cli("--quiet sweep " + (t / "exp.yaml") + " -o " + (t / "out"));
+  CHECK(again.exit_code == 2);
+  CHECK(again.output.find("--resume") != std::string::npos);
+}
+
+TEST_CASE("an interrupted sweep resumes without recomputing or losing rows", "[sweep][cli]") {
+  test::TempDir t;
+  test::write_file(t / "exp.yaml", kExperiment);
+  REQUIRE(test::run_cli("--quiet sweep " + (t / "exp.yaml") + " -o " + (t / "full")).exit_code == 0);
+  const auto full = rows_of(t / "full");
+
+  // Kill the process as soon as it has written its first row.
+  const std::string cmd = "bash -c '" + std::string(STENOMAP_BIN) + " --quiet sweep " + (t / "exp.yaml") + " -o " +
+                          (t / "cut") + " >/dev/null 2>&1 & pid=$!; while [ ! -s " + (t / "cut/results.jsonl") +
+                          " ]; do sleep 0.02; done; kill -9 $pid; wait $pid 2>/dev/null; true'";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  const size_t before = rows_of(t / "cut").size();
+  INFO("rows before the kill: " << before);
+  CHECK(before >= 1);
+  // A torn last line (as a kill mid-write leaves) is dropped and its pair runs again.
+  { std::ofstream(t / "cut/results.jsonl", std::ios::app) << "{\"dataset\":\"three_st"; }
+
+  auto r = test::run_cli("--quiet sweep " + (t / "exp.yaml") + " -o " + (t / "cut") + " --resume");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  auto summary = read_json(t / "cut/summary.json");
+  CHECK(summary["rows_run"] == 12 - before);
+  CHECK(rows_of(t / "cut") == full);
+}
+
+TEST_CASE("merged shards give the rows and table of a single run", "[sweep][cli]") {
+  test::TempDir t;
+  test::write_file(t / "exp.yaml", kExperiment);
+  REQUIRE(test::run_cli("--quiet sweep " + (t / "exp.yaml") + " -o " + (t / "full")).exit_code == 0);
+  for (int i = 1; i <= 3; ++i)
+    REQUIRE(test::run_cli("--quiet sweep " + (t / "exp.yaml") + " -o " + (t / ("s" + std::to_string(i))) + " --shard " +
+                          std::to_string(i) + "/3")
+                .exit_code == 0);
+  CHECK(rows_of(t / "s1").size() == 4);
+  auto r = test::run_cli("merge " + (t / "s1") + " " + (t / "s2") + " " + (t / "s3") + " -o " + (t / "merged"));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  CHECK(rows_of(t / "merged") == rows_of(t / "full"));
+  CHECK(test::read_file(t / "merged/table.md") == test::read_file(t / "full/table.md"));
+}
