@@ -51,6 +51,29 @@ std::vector<size_t> mask_voxels(const Volume<uint8_t>& mask) {
   return out;
 }
 
+namespace {
+
+Box block_around(const Volume<uint8_t>& l, size_t voxel, int64_t r) {
+  int64_t v = int64_t(voxel);
+  std::array<int64_t, 3> p{v % l.nx(), (v / l.nx()) % l.ny(), v / (l.nx() * l.ny())};
+  Box box;
+  for (int k = 0; k < 3; ++k) {
+    box.lo[k] = std::max<int64_t>(0, p[k] - r);
+    box.hi[k] = std::min<int64_t>(l.geometry().size[k] - 1, p[k] + r);
+  }
+  return box;
+}
+
+// The next block is the previous one moved by one voxel in x, unclipped on both sides.
+bool slides(const Box& previous, const Box& next) {
+  return next.lo[0] == previous.lo[0] + 1 && next.hi[0] == previous.hi[0] + 1 && next.lo[1] == previous.lo[1] &&
+         next.hi[1] == previous.hi[1] && next.lo[2] == previous.lo[2] && next.hi[2] == previous.hi[2];
+}
+
+}  // namespace
+
+// Runs of selected voxels along x with equal radii slide their block: two planes of
+// pairs change instead of the whole block being recounted.
 std::vector<TextureFeatures> block_texture(const GreyLevels& levels, const std::vector<size_t>& voxels,
                                            const std::vector<uint8_t>& radius, Aggregation a,
                                            const Volume<uint8_t>* within) {
@@ -59,17 +82,20 @@ std::vector<TextureFeatures> block_texture(const GreyLevels& levels, const std::
   tbb::parallel_for(tbb::blocked_range<size_t>(0, voxels.size(), 64), [&](const tbb::blocked_range<size_t>& range) {
     GlcmCounts counts;
     counts.reset(levels.count, a);
+    Box previous{};
+    bool have_previous = false;
     for (size_t i = range.begin(); i < range.end(); ++i) {
-      int64_t v = int64_t(voxels[i]), r = radius[i];
-      std::array<int64_t, 3> p{v % l.nx(), (v / l.nx()) % l.ny(), v / (l.nx() * l.ny())};
-      Box box;
-      for (int k = 0; k < 3; ++k) {
-        box.lo[k] = std::max<int64_t>(0, p[k] - r);
-        box.hi[k] = std::min<int64_t>(l.geometry().size[k] - 1, p[k] + r);
+      Box box = block_around(l, voxels[i], radius[i]);
+      if (have_previous && voxels[i] == voxels[i - 1] + 1 && radius[i] == radius[i - 1] && slides(previous, box)) {
+        count_plane_pairs(l, previous, previous.lo[0], -1, counts, within);
+        count_plane_pairs(l, box, box.hi[0], +1, counts, within);
+      } else {
+        std::fill(counts.counts.begin(), counts.counts.end(), 0u);
+        count_box_pairs(l, box, counts, within);
       }
-      std::fill(counts.counts.begin(), counts.counts.end(), 0u);
-      count_box_pairs(l, box, counts, within);
       out[i] = glcm_features(counts, a);
+      previous = box;
+      have_previous = true;
     }
   });
   return out;

@@ -78,6 +78,28 @@ void count_box_pairs(const Volume<uint8_t>& levels, const Box& box, GlcmCounts& 
   }
 }
 
+// Every direction has d_x in {0, 1}: a pair touches the plane through its first voxel
+// when d_x = 0 or the plane is the first one, through its second voxel otherwise.
+void count_plane_pairs(const Volume<uint8_t>& levels, const Box& box, int64_t plane_x, int sign, GlcmCounts& c,
+                       const Volume<uint8_t>* within) {
+  const uint8_t* l = levels.data();
+  const uint8_t* in = within ? within->data() : nullptr;
+  const int ng = c.levels;
+  const uint32_t step = uint32_t(sign);  // -1 wraps: unsigned arithmetic is modular
+  for (int d = 0; d < kGlcmDirections; ++d) {
+    const auto& dir = glcm_directions()[d];
+    int64_t first_x = dir[0] == 0 || plane_x == box.lo[0] ? plane_x : plane_x - 1;
+    if (first_x + dir[0] > box.hi[0] || first_x < box.lo[0]) continue;
+    Box row = box;
+    row.lo[0] = first_x;
+    row.hi[0] = first_x + dir[0];
+    uint32_t* m = c.matrix(d);
+    for_each_box_row(levels, row, dir, [&](size_t u, int64_t, int64_t offset) {
+      if (!in || (in[u] && in[u + offset])) m[l[u] * ng + l[u + offset]] += step;
+    });
+  }
+}
+
 const std::array<const char*, 6>& texture_feature_names() {
   static const std::array<const char*, 6> n{"energy", "contrast", "correlation", "homogeneity", "entropy", "idm"};
   return n;

@@ -39,6 +39,12 @@ struct Box {
 // Pairs with both voxels in the box (Eq. 4.1 on a block), and in `within` when given.
 void count_box_pairs(const Volume<uint8_t>& levels, const Box& box, GlcmCounts& c,
                      const Volume<uint8_t>* within = nullptr);
+// Adds `sign` (+1 or -1) for every pair of the box (and `within`) that has a voxel in
+// the plane x = plane_x, which must be the box's first or last x. Sliding a block by one
+// voxel in x is removing its first plane, then adding the new block's last plane.
+void count_plane_pairs(const Volume<uint8_t>& levels, const Box& box, int64_t plane_x, int sign, GlcmCounts& c,
+                       const Volume<uint8_t>* within = nullptr);
+
 // Pairs with both voxels in the mask (non-zero), over the whole volume (IBSI ROI).
 inline Box whole_volume(const Volume<uint8_t>& v) { return {{0, 0, 0}, {v.nx() - 1, v.ny() - 1, v.nz() - 1}}; }
 inline void count_mask_pairs(const Volume<uint8_t>& levels, const Volume<uint8_t>& mask, GlcmCounts& c) {

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <map>
+#include <random>
 #include <string>
 
 #include "framework/io/image_io.h"
@@ -128,4 +130,41 @@ TEST_CASE("fixed bin number and fixed bin size discretise the ROI range as IBSI 
   none.mode = DiscretisationMode::None;
   v[4] = 1000;
   REQUIRE_THROWS_WITH(discretise(v, roi, none), Catch::Contains("at most 256 fit"));
+}
+
+TEST_CASE("sliding blocks along x give exactly the features of recounting every block", "[glcm]") {
+  Geometry g;
+  g.size = {23, 12, 9};
+  Volume<float> image(g);
+  Volume<uint8_t> mask(g);
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<float> value(0, 50);
+  std::bernoulli_distribution keep(0.8);
+  for (size_t i = 0; i < image.voxels(); ++i) {
+    image[i] = value(rng);
+    mask[i] = keep(rng);
+  }
+  std::vector<size_t> voxels = mask_voxels(mask);
+  std::vector<uint8_t> radius;
+  for (size_t v : voxels) radius.push_back(uint8_t(1 + (v / 23) % 3 + (v % 23 > 15 ? 1 : 0)));  // runs and changes
+  Discretisation d;
+  d.bins = 5;
+  GreyLevels levels = discretise(image, voxels, d);
+  for (Aggregation a : {Aggregation::Merged, Aggregation::Averaged})
+    for (const Volume<uint8_t>* within : std::vector<const Volume<uint8_t>*>{nullptr, &mask}) {
+      std::vector<TextureFeatures> fast = block_texture(levels, voxels, radius, a, within);
+      GlcmCounts c;
+      for (size_t i = 0; i < voxels.size(); ++i) {
+        int64_t v = int64_t(voxels[i]), r = radius[i];
+        std::array<int64_t, 3> p{v % 23, (v / 23) % 12, v / (23 * 12)};
+        Box box;
+        for (int k = 0; k < 3; ++k) {
+          box.lo[k] = std::max<int64_t>(0, p[k] - r);
+          box.hi[k] = std::min<int64_t>(g.size[k] - 1, p[k] + r);
+        }
+        c.reset(levels.count, a);
+        count_box_pairs(levels.levels, box, c, within);
+        REQUIRE(as_array(fast[i]) == as_array(glcm_features(c, a)));
+      }
+    }
 }
