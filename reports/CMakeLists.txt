@@ -2,5 +2,5 @@
 file(GLOB report_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(stenomap_reports STATIC ${report_sources})
 target_include_directories(stenomap_reports PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(stenomap_reports PUBLIC stenomap_util)
+target_link_libraries(stenomap_reports PUBLIC stenomap_util stenomap_sweep)
 set_property(GLOBAL APPEND PROPERTY STENOMAP_CLI_LIBS stenomap_reports)
