@@ -16,11 +16,35 @@ ParamSchema multiscale_params(std::vector<double> default_sigmas) {
   return s;
 }
 
+namespace {
+
+// On a flat image the filtering leaves eigenvalues of float-rounding size (measured:
+// ||l|| ~ 3e-8 of the input's magnitude at 300 and 3000 HU, sigma 0.5 and 1.5 mm). Measures that normalise per scale (Jerman's
+// tau max(-l3), Frangi's automatic c) would blow that up to a response of ~1, so a
+// scale whose largest eigenvalue norm stays below kFlatScale x the largest input
+// magnitude (in the normalised units) has no structure and contributes nothing.
+constexpr double kFlatScale = 1e-4;
+
+bool flat(const EigenFields& f, double input_magnitude) {
+  float max_norm = 0.f;
+  for (size_t i = 0; i < f.l1.voxels(); ++i) max_norm = std::max(max_norm, std::abs(f.l1[i]) + std::abs(f.l2[i]) + std::abs(f.l3[i]));
+  return max_norm <= kFlatScale * input_magnitude;
+}
+
+double input_magnitude(const Volume<float>& image, const Preprocessing& pre) {
+  float m = 0.f;
+  for (float v : image) m = std::max(m, std::abs(v));
+  return m * pre.intensity_scale();
+}
+
+}  // namespace
+
 Volume<float> max_over_scales(const Volume<float>& image, const std::vector<double>& sigmas, double truncate,
                               const Preprocessing& pre, MeasureContext& ctx, const ScaleMeasure& measure) {
   Volume<float> out = image.like<float>(0.f);
   const double min_spacing = *std::min_element(image.geometry().spacing.begin(), image.geometry().spacing.end());
   const SliceProvider input = preprocessed_slices(image, pre);
+  const double magnitude = input_magnitude(image, pre);
   for (double sigma : sigmas) {
     HessianOptions h;
     h.sigma_mm = sigma;
@@ -32,6 +56,7 @@ Volume<float> max_over_scales(const Volume<float>& image, const std::vector<doub
     if (ctx.cache) shared = ctx.cache->get(image, h, pre.tag(), input);
     else local = compute_eigen_fields(image, h, input);
     const EigenFields& f = shared ? *shared : local;
+    if (flat(f, magnitude)) continue;
     auto fn = measure(ScaleContext{f, sigma});
     tbb::parallel_for(tbb::blocked_range<size_t>(0, out.voxels(), 1 << 15), [&](const auto& r) {
       for (size_t i = r.begin(); i != r.end(); ++i) out[i] = std::max(out[i], fn(f.l1[i], f.l2[i], f.l3[i]));
