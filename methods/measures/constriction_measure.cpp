@@ -1,4 +1,7 @@
 // constriction (eq. 3.7-3.9) on every voxel: the second pass without a search space.
+#include <algorithm>
+#include <cmath>
+
 #include "framework/registry/registry.h"
 #include "methods/measures/measure.h"
 #include "methods/measures/stenosis_map.h"
@@ -20,15 +23,20 @@ class Constriction : public Measure {
  public:
   explicit Constriction(const ParamSet& p) : params_(StenosisMapParams::from(p)) {}
   Volume<float> run(const Volume<float>& image, MeasureContext& ctx) const override {
-    const HessianOptions h = params_.stenosis_hessian();
     const SliceProvider input = preprocessed_slices(image, params_.pre);
-    EigenFields local;
-    std::shared_ptr<const EigenFields> shared;
-    if (ctx.cache) shared = ctx.cache->get(image, h, params_.pre.tag(), input);
-    else local = compute_eigen_fields(image, h, input);
-    const EigenFields& f = shared ? *shared : local;
-    Volume<float> out = image.like<float>();
-    for (size_t i = 0; i < out.voxels(); ++i) out[i] = constriction(f.l1[i], f.l2[i], f.l3[i], params_.stenosis.constriction);
+    Volume<float> out = image.like<float>(0.f);
+    for (double k : params_.stenosis.scales) {
+      HessianOptions h = params_.stenosis_hessian();
+      h.sigma_mm *= k;
+      h.window = 2 * static_cast<int>(std::lround((h.window - 1) / 2.0 * k)) + 1;
+      EigenFields local;
+      std::shared_ptr<const EigenFields> shared;
+      if (ctx.cache) shared = ctx.cache->get(image, h, params_.pre.tag(), input);
+      else local = compute_eigen_fields(image, h, input);
+      const EigenFields& f = shared ? *shared : local;
+      for (size_t i = 0; i < out.voxels(); ++i)
+        out[i] = std::max(out[i], constriction(f.l1[i], f.l2[i], f.l3[i], params_.stenosis.constriction));
+    }
     return out;
   }
 

@@ -34,6 +34,7 @@ ParamSchema stenosis_pass_params(bool published) {
   return {
       float_param("sigma_stenosis_mm", 0, 0, 20, "mm", "Gaussian scale of the constriction pass; 0 = vessel_diameter_mm / 8"),
       int_param("stenosis_window", 9, 3, 41, "voxels", "odd kernel support of the constriction pass (Table 3.6)"),
+      float_list_param("stenosis_scales", {1.0}, 0.25, 4, "", "multiples of sigma_stenosis (and of the window); the map is the maximum"),
       float_param("alpha", 0.115, 1e-3, 10, "", "eq. 3.8 width of F_L"),
       float_param("beta", 0.185, 1e-3, 10, "", "eq. 3.9 width of F_N"),
       choice_param("lambda1_normalization", published ? "none" : "lambda3", {"none", "norm", "lambda3"},
@@ -75,6 +76,7 @@ StenosisMapParams StenosisMapParams::from(const ParamSet& p) {
   if (p.has("sigma_stenosis_mm")) {
     m.stenosis.sigma_mm = p.get_float("sigma_stenosis_mm") > 0 ? p.get_float("sigma_stenosis_mm") : d / 8.0;
     m.stenosis.window = static_cast<int>(p.get_int("stenosis_window"));
+    m.stenosis.scales = p.get_floats("stenosis_scales");
     m.stenosis.constriction.alpha = static_cast<float>(p.get_float("alpha"));
     m.stenosis.constriction.beta = static_cast<float>(p.get_float("beta"));
     m.stenosis.constriction.t_noise = static_cast<float>(p.get_float("T_noise_constriction"));
@@ -145,20 +147,27 @@ StenosisMapResult compute_stenosis_map(const Volume<float>& image, const Stenosi
   dilate_cube(out.search_space, P.vessel.search_dilation);
   const uint8_t* ss = out.search_space.data();
 
-  // Pass 2: constriction inside the search space.
+  // Pass 2: constriction inside the search space, the maximum over the scales.
   out.map = image.like<float>(0.f);
   float* map = out.map.data();
-  if (cache) {
-    auto f = cache->get(image, sh, P.pre.tag(), preprocessed_slices(image, P.pre));
-    const float *l1 = f->l1.data(), *l2 = f->l2.data(), *l3 = f->l3.data();
-    for_each_voxel(image.voxels(), [&](size_t i) { map[i] = ss[i] ? constriction(l1[i], l2[i], l3[i], cp) : 0.f; });
-  } else {
-    HessianOptions active = sh;
-    active.active = ss;  // the constriction is only needed inside the search space
-    for_each_eigen_slab(image.geometry(), preprocessed_slices(image, P.pre), active, [&](const EigenSlab& s) {
-      const size_t off = static_cast<size_t>(s.z0) * slice, n = static_cast<size_t>(s.z1 - s.z0) * slice;
-      for (size_t i = 0; i < n; ++i) map[off + i] = ss[off + i] ? constriction(s.l1[i], s.l2[i], s.l3[i], cp) : 0.f;
-    });
+  for (double k : P.stenosis.scales) {
+    HessianOptions h = sh;
+    h.sigma_mm = sh.sigma_mm * k;
+    h.window = 2 * static_cast<int>(std::lround((sh.window - 1) / 2.0 * k)) + 1;
+    if (cache) {
+      auto f = cache->get(image, h, P.pre.tag(), preprocessed_slices(image, P.pre));
+      const float *l1 = f->l1.data(), *l2 = f->l2.data(), *l3 = f->l3.data();
+      for_each_voxel(image.voxels(), [&](size_t i) {
+        if (ss[i]) map[i] = std::max(map[i], constriction(l1[i], l2[i], l3[i], cp));
+      });
+    } else {
+      h.active = ss;  // the constriction is only needed inside the search space
+      for_each_eigen_slab(image.geometry(), preprocessed_slices(image, P.pre), h, [&](const EigenSlab& s) {
+        const size_t off = static_cast<size_t>(s.z0) * slice, n = static_cast<size_t>(s.z1 - s.z0) * slice;
+        for (size_t i = 0; i < n; ++i)
+          if (ss[off + i]) map[off + i] = std::max(map[off + i], constriction(s.l1[i], s.l2[i], s.l3[i], cp));
+      });
+    }
   }
   return out;
 }

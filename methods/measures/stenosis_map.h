@@ -8,6 +8,7 @@
 //      after calcium suppression: eq. 3.7-3.9 inside the search space -> a [0,1] map.
 // The published form and the repairs are all parameters (docs/method-notes.md).
 #include <memory>
+#include <vector>
 
 #include "methods/hessian/eigen_cache.h"
 #include "methods/measures/eigen_measures.h"
@@ -26,6 +27,7 @@ struct VesselPass {
 struct StenosisPass {
   double sigma_mm = 0.4375;
   int window = 9;
+  std::vector<double> scales{1.0};  // multiples of sigma_mm (and the window); maximum over them
   ConstrictionParams constriction;
 };
 
