@@ -3,7 +3,9 @@
 #include <oneapi/tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -24,44 +26,60 @@ std::vector<float> gaussian_kernel(double sigma_voxels) {
   return out;
 }
 
-// out[i] = sum_j k[j] in[i + j - r] along `axis`, edges replicated. Rows (x) go through
+// dst[i] = sum_j k[j] src[i + j - r] along `axis`, edges replicated. Rows (x) go through
 // a padded copy; along y and z whole rows or slices are combined, so every inner loop
 // runs over contiguous memory.
-void convolve_axis(Volume<float>& v, int axis, const std::vector<float>& kernel) {
-  if (kernel.size() == 1) return;
-  const int64_t nx = v.nx(), ny = v.ny(), nz = v.nz(), r = static_cast<int64_t>(kernel.size() / 2);
-  const Volume<float> src = v.clone();
-  auto accumulate = [&](float* out, const float* in, int64_t n, float w) {
-    for (int64_t i = 0; i < n; ++i) out[i] += w * in[i];
+void convolve_axis(const Volume<float>& src, Volume<float>& dst, int axis, const std::vector<float>& kernel) {
+  const int64_t nx = src.nx(), ny = src.ny(), nz = src.nz(), r = static_cast<int64_t>(kernel.size() / 2);
+  // out = k[0] in_0 + k[1] in_1 + ...: the first tap assigns, the others add.
+  auto combine = [&](float* out, const float* in, int64_t n, int64_t j) {
+    if (j == 0)
+      for (int64_t i = 0; i < n; ++i) out[i] = kernel[0] * in[i];
+    else
+      for (int64_t i = 0; i < n; ++i) out[i] += kernel[j] * in[i];
   };
   tbb::parallel_for(int64_t{0}, nz, [&](int64_t z) {
-    float* slice = v.data() + z * nx * ny;
+    float* slice = dst.data() + z * nx * ny;
     if (axis == 0) {
       std::vector<float> line(nx + 2 * r);
       for (int64_t y = 0; y < ny; ++y) {
         const float* row = src.data() + (z * ny + y) * nx;
         for (int64_t i = 0; i < nx + 2 * r; ++i) line[i] = row[std::clamp(i - r, int64_t{0}, nx - 1)];
-        std::fill(slice + y * nx, slice + (y + 1) * nx, 0.0f);
-        for (int64_t j = 0; j <= 2 * r; ++j) accumulate(slice + y * nx, line.data() + j, nx, kernel[j]);
+        for (int64_t j = 0; j <= 2 * r; ++j) combine(slice + y * nx, line.data() + j, nx, j);
       }
     } else if (axis == 1) {
-      std::fill(slice, slice + nx * ny, 0.0f);
       for (int64_t y = 0; y < ny; ++y)
         for (int64_t j = 0; j <= 2 * r; ++j)
-          accumulate(slice + y * nx, src.data() + (z * ny + std::clamp(y + j - r, int64_t{0}, ny - 1)) * nx, nx, kernel[j]);
+          combine(slice + y * nx, src.data() + (z * ny + std::clamp(y + j - r, int64_t{0}, ny - 1)) * nx, nx, j);
     } else {
-      std::fill(slice, slice + nx * ny, 0.0f);
       for (int64_t j = 0; j <= 2 * r; ++j)
-        accumulate(slice, src.data() + std::clamp(z + j - r, int64_t{0}, nz - 1) * nx * ny, nx * ny, kernel[j]);
+        combine(slice, src.data() + std::clamp(z + j - r, int64_t{0}, nz - 1) * nx * ny, nx * ny, j);
     }
   });
+}
+
+// Convolves with the three per-axis kernels, ping-ponging between v and one scratch
+// volume; v ends up holding (or being) the result.
+void separable_convolve(Volume<float>& v, const std::array<std::vector<float>, 3>& kernels) {
+  Volume<float> scratch;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (kernels[axis].size() == 1) continue;
+    if (scratch.empty()) {  // every voxel is written before it is read: no fill
+      std::shared_ptr<float[]> buffer(new float[v.voxels()]);
+      scratch = Volume<float>::view(v.geometry(), buffer.get(), buffer);
+    }
+    convolve_axis(v, scratch, axis, kernels[axis]);
+    std::swap(v, scratch);
+  }
 }
 
 }  // namespace
 
 void gaussian_blur(Volume<float>& v, double sigma_mm) {
   if (sigma_mm <= 0) return;
-  for (int axis = 0; axis < 3; ++axis) convolve_axis(v, axis, gaussian_kernel(sigma_mm / v.geometry().spacing[axis]));
+  std::array<std::vector<float>, 3> kernels;
+  for (int axis = 0; axis < 3; ++axis) kernels[axis] = gaussian_kernel(sigma_mm / v.geometry().spacing[axis]);
+  separable_convolve(v, kernels);
 }
 
 void add_noise(Volume<float>& v, double noise_hu, double correlation_mm, uint64_t seed) {
@@ -75,15 +93,14 @@ void add_noise(Volume<float>& v, double noise_hu, double correlation_mm, uint64_
     for (size_t i = 0; i < slice; ++i) p[i] = normal(rng);
   });
   double norm2 = 1;  // squared L2 norm of the separable kernel: the product over axes
-  if (correlation_mm > 0) {
-    for (int axis = 0; axis < 3; ++axis) {
-      auto k = gaussian_kernel(correlation_mm / v.geometry().spacing[axis]);
-      double s = 0;
-      for (float w : k) s += double(w) * w;
-      norm2 *= s;
-      convolve_axis(noise, axis, k);
-    }
+  std::array<std::vector<float>, 3> kernels;
+  for (int axis = 0; axis < 3; ++axis) {
+    kernels[axis] = gaussian_kernel(correlation_mm / v.geometry().spacing[axis]);
+    double s = 0;
+    for (float w : kernels[axis]) s += double(w) * w;
+    norm2 *= s;
   }
+  separable_convolve(noise, kernels);
   const float scale = static_cast<float>(noise_hu / std::sqrt(norm2));
   tbb::parallel_for(size_t{0}, v.voxels(), [&](size_t i) { v[i] += scale * noise[i]; });
 }

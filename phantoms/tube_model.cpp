@@ -11,7 +11,6 @@ namespace stenomap::phantoms {
 
 namespace {
 
-constexpr int kCoarse = 10;  // every 10th sample (0.5 mm) goes into the grid
 
 // Stenosis profile p(u) in [0, 1] over u = (s - s_centre) / length in [-1/2, 1/2]; the
 // lumen radius is r(s) = R(s) (1 - o p(u)) for obstruction o (diameter stenosis).
@@ -85,7 +84,9 @@ TubeModel::TubeModel(const Scene& scene, size_t tube_index, const std::vector<ui
     max_radius = std::max(max_radius, s.outer_radius);
   }
 
-  cell_ = max_radius + reach_mm + kCoarse * kCentrelineStep;
+  // Coarse samples every half radius (0.5 to 5 mm) go into the grid.
+  stride_ = std::clamp(static_cast<int>(0.5 * max_radius / kCentrelineStep), 10, 100);
+  cell_ = max_radius + reach_mm + stride_ * kCentrelineStep;
   Vec3 lo = samples_.front().position, hi = lo;
   for (const auto& s : samples_) {
     lo = lo.cwiseMin(s.position);
@@ -93,13 +94,28 @@ TubeModel::TubeModel(const Scene& scene, size_t tube_index, const std::vector<ui
   }
   grid_min_ = lo.array() - cell_;
   for (int a = 0; a < 3; ++a) cells_[a] = static_cast<int>(std::ceil((hi[a] - grid_min_[a]) / cell_)) + 2;
-  grid_.resize(static_cast<size_t>(cells_[0]) * cells_[1] * cells_[2]);
-  for (int i = 0; i < static_cast<int>(samples_.size()); i += kCoarse) {
+  std::vector<std::vector<int>> own(static_cast<size_t>(cells_[0]) * cells_[1] * cells_[2]);
+  for (int i = 0; i < static_cast<int>(samples_.size()); i += stride_) {
     const Vec3 c = (samples_[i].position - grid_min_) / cell_;
-    grid_[(static_cast<size_t>(c.z()) * cells_[1] + static_cast<size_t>(c.y())) * cells_[0] + static_cast<size_t>(c.x())]
-        .push_back(i);
+    own[cell_index(static_cast<int>(c.x()), static_cast<int>(c.y()), static_cast<int>(c.z()))].push_back(i);
   }
+  // Each cell lists the coarse samples of its 3 x 3 x 3 neighbourhood, in sample order.
+  grid_.resize(own.size());
+  for (int z = 0; z < cells_[2]; ++z)
+    for (int y = 0; y < cells_[1]; ++y)
+      for (int x = 0; x < cells_[0]; ++x) {
+        auto& list = grid_[cell_index(x, y, z)];
+        for (int dz = std::max(0, z - 1); dz <= std::min(cells_[2] - 1, z + 1); ++dz)
+          for (int dy = std::max(0, y - 1); dy <= std::min(cells_[1] - 1, y + 1); ++dy)
+            for (int dx = std::max(0, x - 1); dx <= std::min(cells_[0] - 1, x + 1); ++dx) {
+              const auto& o = own[cell_index(dx, dy, dz)];
+              list.insert(list.end(), o.begin(), o.end());
+            }
+        std::sort(list.begin(), list.end());
+      }
 }
+
+size_t TubeModel::cell_index(int x, int y, int z) const { return (static_cast<size_t>(z) * cells_[1] + y) * cells_[0] + x; }
 
 int TubeModel::nearest_sample(const Vec3& p) const {
   const Vec3 c = (p - grid_min_) / cell_;
@@ -108,20 +124,24 @@ int TubeModel::nearest_sample(const Vec3& p) const {
   if (cx < 0 || cy < 0 || cz < 0 || cx >= cells_[0] || cy >= cells_[1] || cz >= cells_[2]) return -1;
   int best = -1;
   double best_d2 = std::numeric_limits<double>::max();
-  for (int z = std::max(0, cz - 1); z <= std::min(cells_[2] - 1, cz + 1); ++z)
-    for (int y = std::max(0, cy - 1); y <= std::min(cells_[1] - 1, cy + 1); ++y)
-      for (int x = std::max(0, cx - 1); x <= std::min(cells_[0] - 1, cx + 1); ++x)
-        for (int i : grid_[(static_cast<size_t>(z) * cells_[1] + y) * cells_[0] + x]) {
-          double d2 = (samples_[i].position - p).squaredNorm();
-          if (d2 < best_d2) best_d2 = d2, best = i;
-        }
-  if (best < 0) return -1;
-  const int last = static_cast<int>(samples_.size()) - 1;
-  const int coarse = best;
-  for (int i = std::max(0, coarse - kCoarse); i <= std::min(last, coarse + kCoarse); ++i) {
-    double d2 = (samples_[i].position - p).squaredNorm();
+  for (int i : grid_[cell_index(cx, cy, cz)]) {
+    const double d2 = (samples_[i].position - p).squaredNorm();
     if (d2 < best_d2) best_d2 = d2, best = i;
   }
+  if (best < 0) return -1;
+  // Walk from the coarse sample along the tangent to the foot of the perpendicular
+  // (exact on straight pieces), then settle on the nearest neighbour.
+  const int last = static_cast<int>(samples_.size()) - 1, coarse = best;
+  const double step = samples_.size() > 1 ? samples_[last].s_mm / last : kCentrelineStep;
+  for (int iteration = 0; iteration < 3; ++iteration) {
+    const int move = static_cast<int>(std::lround((p - samples_[best].position).dot(samples_[best].tangent) / step));
+    const int next = std::clamp(best + move, std::max(0, coarse - stride_), std::min(last, coarse + stride_));
+    if (next == best) break;
+    best = next;
+  }
+  auto d2 = [&](int i) { return (samples_[i].position - p).squaredNorm(); };
+  while (best > 0 && d2(best - 1) < d2(best)) --best;
+  while (best < last && d2(best + 1) < d2(best)) ++best;
   return best;
 }
 

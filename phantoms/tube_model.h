@@ -47,10 +47,13 @@ class TubeModel {
 
  private:
   int nearest_sample(const Vec3& p) const;
+  size_t cell_index(int x, int y, int z) const;
   const Tube* tube_;
   std::vector<Sample> samples_;
-  // Grid of every kCoarse-th sample, cells of reach size, over the tube's bounding box.
+  // Grid over the tube's bounding box, cells of reach size: per cell, the every-stride_-th
+  // samples in it and its 26 neighbours.
   Vec3 grid_min_;
+  int stride_ = 10;
   double cell_ = 1;
   std::array<int, 3> cells_{0, 0, 0};
   std::vector<std::vector<int>> grid_;
