@@ -4,7 +4,11 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
+
+#include "framework/io/image_io.h"
 #include "framework/util/error.h"
+#include "tests/support.h"
 #include "tests/methods/measures/measure_test_support.h"
 
 using namespace stenomap;
@@ -79,4 +83,15 @@ TEST_CASE("even kernel windows are refused when the stenosis map is built", "[me
     const ParamSet p = Registry::instance().resolve(PluginKind::Measure, "stenosis_map", {a});
     CHECK_THROWS_AS(make_measure("stenosis_map", p), Error);
   }
+}
+
+TEST_CASE("stenomap measure refuses an out-of-range --set value with one error line, exit 2 and no output",
+          "[measures][params][cli]") {
+  TempDir dir;
+  write_volume(curved_gaussian_tube(16, 0.5, 1.0, 400), dir / "tube.mha");
+  const auto r = run_cli("--quiet measure frangi " + (dir / "tube.mha") + " -o " + (dir / "out.mha") + " --set alpha=20");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.output, Catch::StartsWith("stenomap: error: ") && Catch::Contains("alpha"));
+  CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+  CHECK_FALSE(std::filesystem::exists(dir / "out.mha"));
 }
