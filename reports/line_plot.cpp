@@ -16,9 +16,11 @@ struct Range {
   double lo, hi;
 };
 
+// An empty range grows to a visible one: [0, 1] at zero (counts, rates), else +-10 %.
 Range widened(Range r) {
   if (r.hi > r.lo) return r;
-  const double pad = r.lo == 0 ? 1 : std::abs(r.lo) * 0.1;
+  if (r.lo == 0) return {0, 1};
+  const double pad = std::abs(r.lo) * 0.1;
   return {r.lo - pad, r.hi + pad};
 }
 
@@ -100,7 +102,7 @@ std::vector<double> nice_ticks(double lo, double hi, int about) {
 }
 
 std::string render_svg(const LinePlot& plot) {
-  Range x = data_range(plot, &Point2::x, false);
+  Range x = data_range(plot, &Point2::x, plot.x_from_zero);
   for (const auto& [v, _] : plot.x_ticks) x = {std::min(x.lo, v), std::max(x.hi, v)};
   Range y = plot.y_range ? Range{plot.y_range->first, plot.y_range->second} : data_range(plot, &Point2::y, true);
   if (!plot.y_range) {  // out to round numbers, so that ticks close the axis

@@ -24,6 +24,7 @@ struct LinePlot {
   std::vector<PlotSeries> series;
   std::vector<std::pair<double, std::string>> x_ticks;  // fixed ticks (categories); empty: round numbers
   std::optional<std::pair<double, double>> y_range;     // empty: from the data, 0 included
+  bool x_from_zero = false;                             // the x axis starts at 0 (counts, rates)
 };
 
 // A round tick step (1, 2 or 5 times a power of ten) giving about `about` steps over [lo, hi].

@@ -71,7 +71,7 @@ std::vector<std::string> datasets(const SweepFolder& f) {
 
 LinePlot parameter_plot(const SweepFolder& f, const SweptParameter& p, const std::vector<std::string>& metrics) {
   LinePlot plot{fmt::format("{} against {}", fmt::join(metrics, " and "), p.param), p.param, fmt::format("{}", fmt::join(metrics, ", ")),
-                {}, {}, {}};
+                {}, {}, {}, false};
   const std::vector<double> x = positions(p);
   if (!all_numbers(p.values))
     for (size_t i = 0; i < p.values.size(); ++i) plot.x_ticks.emplace_back(x[i], value_text(p.values[i]));
@@ -91,7 +91,7 @@ std::optional<LinePlot> froc_plot(const SweepFolder& f) {
   std::vector<FrocCurve> curves = froc_curves_from_rows(f);
   if (!f.froc.is_null()) curves.push_back(froc_curve_from_json(f.froc, f.dir + "/froc.json"));
   if (curves.empty()) return std::nullopt;
-  LinePlot plot{"FROC", "false positives per dataset", "sensitivity", {}, {}, std::pair{0.0, 1.0}};
+  LinePlot plot{"FROC", "false positives per dataset", "sensitivity", {}, {}, std::pair{0.0, 1.0}, true};
   for (size_t c = 0; c < curves.size(); ++c) {
     PlotSeries s{curves[c].label, {}, {}, colour(c), true};
     for (const auto& p : curves[c].points) {

@@ -33,7 +33,7 @@ TEST_CASE("nice ticks are evenly spaced round numbers inside the range, about as
 }
 
 TEST_CASE("a line plot draws one polyline per series and markers only on emphasised ones") {
-  LinePlot plot{"t", "x", "y", {}, {}, {}};
+  LinePlot plot{"t", "x", "y", {}, {}, {}, false};
   plot.series.push_back({"thin", {{0, 1}, {1, 2}}, {}, "#000000", false});
   plot.series.push_back({"thick", {{0, 1}, {1, 3}, {2, 2}}, {"p0", "p1", "p2"}, "#ff0000", true});
   const std::string svg = render_svg(plot);
@@ -47,4 +47,13 @@ TEST_CASE("a line plot draws one polyline per series and markers only on emphasi
   CHECK(count("<title>p1</title>") == 1);
   CHECK(svg.find(">thick</text>") != std::string::npos);  // legend
   CHECK(svg.find(">thin</text>") == std::string::npos);
+}
+
+TEST_CASE("an x axis from zero shows no negative ticks even when every x is zero") {
+  LinePlot plot{"FROC", "FP per dataset", "sensitivity", {}, {}, std::pair{0.0, 1.0}, true};
+  plot.series.push_back({"curve", {{0, 0.2}, {0, 0.6}}, {"a", "b"}, "#ff0000", true});
+  const std::string svg = render_svg(plot);
+  CHECK(svg.find(">-") == std::string::npos);
+  CHECK(svg.find(">0</text>") != std::string::npos);
+  CHECK(svg.find(">1</text>") != std::string::npos);
 }
