@@ -11,7 +11,6 @@ namespace stenomap::phantoms {
 
 namespace {
 
-
 // Stenosis profile p(u) in [0, 1] over u = (s - s_centre) / length in [-1/2, 1/2]; the
 // lumen radius is r(s) = R(s) (1 - o p(u)) for obstruction o (diameter stenosis).
 double profile_value(StenosisProfile shape, double u) {
