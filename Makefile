@@ -25,8 +25,11 @@ demo: build
 	@$(STENOMAP) demo -o out/demo
 
 bench: build
-	@$(STENOMAP) bench hessian --json out/bench/hessian.json
-	@$(STENOMAP) bench map --json out/bench/map.json
+	@mkdir -p out/bench
+	@$(STENOMAP) bench hessian --size 256x256x128 --json out/bench/hessian.json
+	@$(STENOMAP) bench map --size 512x512x300 --json out/bench/map.json
+	@$(STENOMAP) bench render
+	@$(STENOMAP) --threads 2 bench texture --n 256
 
 clean:
 	rm -rf $(BUILD)

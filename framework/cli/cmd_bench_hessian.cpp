@@ -51,8 +51,8 @@ double seconds(F f) {
 }  // namespace
 
 Command bench_hessian_command(CLI::App& parent) {
-  auto* app = parent.add_subcommand("bench-hessian", "Time our Hessian + eigenvalues against ITK's (same volume, same threads)");
-  set_example(app, "stenomap bench-hessian --size 256x256x128 --sigma 0.875 --json out/bench/hessian.json");
+  auto* app = bench_group(parent)->add_subcommand("hessian", "Time our Hessian + eigenvalues against ITK's (same volume, same threads)");
+  set_example(app, "stenomap bench hessian --size 256x256x128 --sigma 0.875 --json out/bench/hessian.json");
   struct Opts {
     std::string size = "256x256x128", json;
     double sigma = 0.875;

@@ -60,14 +60,6 @@ int run_texture_bench(const TextureBenchOptions& o) {
   return 0;
 }
 
-CLI::App* bench_group(CLI::App& parent) {
-  for (CLI::App* s : parent.get_subcommands([](CLI::App*) { return true; }))
-    if (s->get_name() == "bench") return s;
-  CLI::App* bench = parent.add_subcommand("bench", "Benchmarks (timings, not tests)");
-  bench->require_subcommand(1);
-  return bench;
-}
-
 }  // namespace
 
 Command bench_texture_command(CLI::App& parent) {

@@ -1,33 +1,80 @@
-// stenomap demo -o <dir>: the main job end to end on built-in data.
+// stenomap demo -o <dir>: the main job end to end on built-in phantoms — generate them,
+// sweep the default stenosis map over detection thresholds and score it, render the
+// qualitative figures, and write the report.
 #include <fmt/format.h>
 
-#include <cmath>
+#include <filesystem>
 
 #include "framework/cli/command.h"
+#include "framework/cli/sweep_backend.h"
+#include "framework/config/experiment.h"
 #include "framework/io/image_io.h"
+#include "framework/registry/registry.h"
+#include "framework/render/figure.h"
 #include "framework/util/atomic_file.h"
+#include "framework/util/error.h"
+#include "methods/measures/measure.h"
+#include "phantoms/phantom.h"
+#include "reports/report.h"
+
+namespace fs = std::filesystem;
 
 namespace stenomap::cli {
 
+namespace {
+
+// The figure data: the phantoms and their maps, as `stenomap phantom` and `stenomap map` write them.
+void write_figure_data(const std::string& dir) {
+  ensure_directory(dir);
+  ParamSet params = Registry::instance().resolve(PluginKind::Measure, "stenosis_map", {});
+  for (const char* name : {"three_stenoses", "coronary_tree"}) {
+    for (auto& d : generate_phantoms(name, 1)) {
+      write_phantom(d, dir);
+      MeasureContext ctx;
+      write_volume(quantize_unit_interval(make_measure("stenosis_map", params)->run(d.image, ctx)),
+                   (fs::path(dir) / (d.name + ".map.mha")).string());
+    }
+  }
+}
+
+}  // namespace
+
 Command demo_command(CLI::App& parent) {
-  auto* app = parent.add_subcommand("demo", "Run the main job on built-in data and write its outputs");
+  auto* app = parent.add_subcommand("demo", "Run the main job on built-in phantoms and write a report (make demo)");
   set_example(app, "stenomap demo -o out/demo");
-  auto dir = std::make_shared<std::string>("out/demo");
-  app->add_option("-o,--output", *dir, "Output folder")->capture_default_str();
-  return {app, [=] {
-            ensure_directory(*dir);
-            // A bright tube along x in a dark background, 0.35 mm voxels.
-            Geometry g;
-            g.size = {64, 48, 48};
-            g.spacing = {0.35, 0.35, 0.35};
-            Volume<float> v(g, -50.f);
-            for (int64_t z = 0; z < g.size[2]; ++z)
-              for (int64_t y = 0; y < g.size[1]; ++y)
-                for (int64_t x = 0; x < g.size[0]; ++x)
-                  if (std::hypot(y - 24.0, z - 24.0) < 5.0) v(x, y, z) = 350.f;
-            std::string out = *dir + "/tube.mha";
-            write_volume(v, out);
-            fmt::print("wrote {} ({})\n", out, g.describe());
+  struct Opts {
+    std::string dir = "out/demo", experiment = "experiments/demo.yaml", figures = "experiments/figures";
+  };
+  auto o = std::make_shared<Opts>();
+  app->add_option("-o,--output", o->dir, "Output folder (replaced)")->capture_default_str();
+  app->add_option("--experiment", o->experiment, "The demo experiment")->capture_default_str();
+  app->add_option("--figures", o->figures, "Folder of figure YAMLs to render ('' for none)")->capture_default_str();
+  return {app, [o] {
+            Experiment ex = load_experiment(o->experiment);
+            fs::remove_all(o->dir);
+            SweepSummary s = run_experiment(ex, SweepOptions{o->dir, false, {}, false});
+            fmt::print("sweep: {} rows over {} datasets x {} points, {} Hessian computations, {:.1f} s\n", s.rows, s.datasets,
+                       s.points, s.hessian_computations, s.wall_s);
+            if (!o->figures.empty() && fs::is_directory(o->figures)) {
+              const std::string data = (fs::path(o->dir) / "data").string(), figs = (fs::path(o->dir) / "figures").string();
+              write_figure_data(data);
+              std::vector<fs::path> yamls;
+              for (const auto& e : fs::directory_iterator(o->figures))
+                if (e.path().extension() == ".yaml") yamls.push_back(e.path());
+              std::sort(yamls.begin(), yamls.end());
+              for (const auto& y : yamls) {
+                render::FigureRun run;
+                run.data_dir = data;
+                try {
+                  fmt::print("figure: {}\n", render::render_figure(y.string(), figs, run));
+                } catch (const Error& e) {  // e.g. no EGL: fall back to the CPU ray caster
+                  run.backend = render::Backend::Cpu;
+                  fmt::print("figure: {} (CPU backend: {})\n", render::render_figure(y.string(), figs, run), e.reason());
+                }
+              }
+            }
+            write_report(o->dir);
+            fmt::print("{}\n", (fs::path(o->dir) / "report.html").string());
             return 0;
           }};
 }

@@ -36,6 +36,15 @@ inline bool register_command(int order, CommandFactory f) {
 #define STENOMAP_REGISTER_COMMAND(name, order, factory) \
   [[maybe_unused]] static const bool stenomap_command_##name = ::stenomap::cli::register_command(order, factory)
 
+// The `stenomap bench <what>` group: benchmark files add their subcommand to it.
+inline CLI::App* bench_group(CLI::App& parent) {
+  for (CLI::App* s : parent.get_subcommands([](CLI::App*) { return true; }))
+    if (s->get_name() == "bench") return s;
+  CLI::App* bench = parent.add_subcommand("bench", "Benchmarks (timings, not tests)");
+  bench->require_subcommand(1);
+  return bench;
+}
+
 // Every subcommand's --help ends with an example.
 inline void set_example(CLI::App* app, const std::string& example) { app->footer("Example:\n  " + example); }
 
