@@ -87,16 +87,23 @@ std::vector<ReportFigure> figures(const SweepFolder& f) {
   return out;
 }
 
+// "Per dataset at the first point (p0000, T_noise = 0.0025)".
+std::string first_point_title(const SweepFolder& f, const nlohmann::json* row) {
+  if (!row) return "Per dataset at the first point (none in results.jsonl)";
+  std::string where = text_of(row->value("point", nlohmann::json("point 0")));
+  for (const auto& s : f.swept)
+    if (row->contains(s.param)) where += fmt::format(", {} = {}", s.param, text_of((*row)[s.param]));
+  return "Per dataset at the first point (" + where + ")";
+}
+
 // The rows of point 0, one per dataset, with every metric the scorer wrote.
 Table first_point_table(const SweepFolder& f) {
   std::set<std::string> skip{"dataset", "dataset_index", "point", "point_index"};
-  std::string where;
   for (const auto& s : f.swept) skip.insert(s.param);
-  Table t;
-  t.header = {"dataset"};
   std::vector<const nlohmann::json*> rows;
   for (const auto& r : f.rows)
     if (r["point_index"].get<size_t>() == 0) rows.push_back(&r);
+  Table t{first_point_title(f, rows.empty() ? nullptr : rows.front()), {"dataset"}, {}};
   for (const auto* r : rows)
     for (const auto& [k, _] : r->items())
       if (!skip.count(k) && std::find(t.header.begin(), t.header.end(), k) == t.header.end()) t.header.push_back(k);
@@ -105,10 +112,6 @@ Table first_point_table(const SweepFolder& f) {
     for (size_t c = 1; c < t.header.size(); ++c) line.push_back(text_of(r->value(t.header[c], nlohmann::json())));
     t.rows.push_back(std::move(line));
   }
-  if (!rows.empty())
-    for (const auto& s : f.swept)
-      if (rows.front()->contains(s.param)) where += fmt::format(", {} = {}", s.param, text_of((*rows.front())[s.param]));
-  t.title = fmt::format("Per dataset at the first point ({}{})", rows.empty() ? "none" : text_of((*rows.front())["point"]), where);
   return t;
 }
 

@@ -168,3 +168,18 @@ TEST_CASE("the HTML report is self-contained") {
   CHECK(r.html.find("@import") == std::string::npos);
   CHECK(count(r.html, "src=\"") == count(r.html, "src=\"data:image/png;base64,"));
 }
+
+TEST_CASE("a sweep without axes reports the per-dataset table and no plot") {
+  TempDir dir;
+  write_sweep_folder(dir.path.string());
+  nlohmann::json summary = nlohmann::json::parse(read_file(dir / "summary.json"));
+  summary["provenance"]["config"]["sweep"]["axes"] = nlohmann::json::array();
+  summary["provenance"]["config"]["outputs"]["table"]["column"] = "dataset";
+  write_file(dir / "summary.json", summary.dump());
+  write_report(dir.path.string());
+  const std::string html = read_file(dir / "report.html"), md = read_file(dir / "report.md");
+  CHECK(count(html, "<svg") == 0);
+  // means over each dataset's three points: a (4+2+1)/3, (0+1+2)/3; b (2+1+0)/3, (1+1+3)/3
+  CHECK(md.find("| dataset | E_FP | E_FN |\n|---|---:|---:|\n| a | 2.33 | 1.00 |\n| b | 1.00 | 1.67 |") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "plots"));
+}
