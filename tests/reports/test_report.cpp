@@ -183,3 +183,28 @@ TEST_CASE("a sweep without axes reports the per-dataset table and no plot") {
   CHECK(md.find("| dataset | E_FP | E_FN |\n|---|---:|---:|\n| a | 2.33 | 1.00 |\n| b | 1.00 | 1.67 |") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(dir / "plots"));
 }
+
+TEST_CASE("a parameter with text values is plotted as evenly spaced, labelled categories") {
+  TempDir dir;
+  write_sweep_folder(dir.path.string());
+  const std::vector<std::string> names{"low", "mid", "high"};
+  std::istringstream rows(read_file(dir / "results.jsonl"));
+  std::string jsonl;
+  for (std::string line; std::getline(rows, line);) {
+    nlohmann::json r = nlohmann::json::parse(line);
+    r["T_noise"] = names[std::find(kNoise.begin(), kNoise.end(), r["T_noise"].get<double>()) - kNoise.begin()];
+    jsonl += r.dump() + "\n";
+  }
+  write_file(dir / "results.jsonl", jsonl);
+  nlohmann::json summary = nlohmann::json::parse(read_file(dir / "summary.json"));
+  summary["provenance"]["config"]["sweep"]["axes"][0]["values"] = names;
+  write_file(dir / "summary.json", summary.dump());
+  write_report(dir.path.string());
+  const std::string html = read_file(dir / "report.html");
+  const auto fp = polyline(html, "mean E_FP");
+  REQUIRE(fp.size() == 3);
+  CHECK(fp[1].x - fp[0].x == Approx(fp[2].x - fp[1].x));
+  for (const auto& n : names) CHECK(html.find(">" + n + "</text>") != std::string::npos);
+  CHECK(html.find("<title>T_noise = mid: mean E_FP 1.5</title>") != std::string::npos);
+  CHECK(html.find("<tr><td>E_FP</td><td>3.00</td><td>1.50</td><td>0.50</td></tr>") != std::string::npos);
+}
