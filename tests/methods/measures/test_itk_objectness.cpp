@@ -4,6 +4,8 @@
 #include <itkHessianRecursiveGaussianImageFilter.h>
 #include <itkHessianToObjectnessMeasureImageFilter.h>
 
+#include <iostream>
+
 #include "framework/io/itk_bridge.h"
 #include "tests/methods/measures/measure_test_support.h"
 
@@ -55,6 +57,7 @@ TEST_CASE("itk_objectness equals a direct ITK objectness run within 1e-5 per vox
     worst = std::max(worst, std::abs(ours[i] - direct[i]));
     peak = std::max(peak, direct[i]);
   }
+  std::cout << "[itk_objectness] largest difference " << worst << " at a peak response of " << peak << "\n";
   REQUIRE(peak > 1e-3f);  // the tube responds, so the comparison is not of zeros
   CHECK(worst <= 1e-5f);
 }
