@@ -15,8 +15,8 @@ target_link_libraries(stenomap_volume PUBLIC stenomap_util)
 add_library(stenomap_registry STATIC registry/parameter.cpp registry/registry.cpp)
 target_link_libraries(stenomap_registry PUBLIC stenomap_util)
 
-add_library(stenomap_config STATIC config/experiment.cpp)
-target_link_libraries(stenomap_config PUBLIC stenomap_registry PRIVATE yaml-cpp)
+add_library(stenomap_config STATIC config/experiment.cpp config/yaml_reader.cpp)
+target_link_libraries(stenomap_config PUBLIC stenomap_registry yaml-cpp)
 
 # The only ITK-heavy target of the core; keep ITK includes in few files.
 add_library(stenomap_io STATIC io/image_io.cpp)

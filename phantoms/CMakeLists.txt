@@ -18,7 +18,7 @@ add_library(stenomap_phantom_core STATIC
   coronary_anatomy.cpp yaml_reader.cpp spec.cpp builtin_params.cpp phantom.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_suites.cpp)
 target_include_directories(stenomap_phantom_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(stenomap_phantom_core PUBLIC stenomap_io stenomap_registry Eigen3::Eigen TBB::tbb PRIVATE yaml-cpp)
+target_link_libraries(stenomap_phantom_core PUBLIC stenomap_io stenomap_config Eigen3::Eigen TBB::tbb PRIVATE yaml-cpp)
 
 # The registered built-ins and suites.
 stenomap_plugin_library(stenomap_phantoms

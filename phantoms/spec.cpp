@@ -293,13 +293,8 @@ class SpecParser {
 }  // namespace
 
 std::vector<Scene> parse_spec(const std::string& text, const std::string& file, uint64_t seed) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw usage_error(fmt::format("{}:{}:{}", file, e.mark.line + 1, e.mark.column + 1), e.msg);
-  }
   const YamlReader r(file);
+  const YAML::Node root = r.parse(text);
   if (!root || root.IsNull()) throw usage_error(file, "empty phantom spec, expected a dataset map or 'datasets:'");
   const SpecParser parser(r, seed);
   std::vector<Scene> scenes;

@@ -34,13 +34,6 @@ Volume<float> bench_volume(const std::array<int64_t, 3>& size) {
   return v;
 }
 
-std::array<int64_t, 3> parse_size(const std::string& s) {
-  std::array<int64_t, 3> n{};
-  if (std::sscanf(s.c_str(), "%ldx%ldx%ld", &n[0], &n[1], &n[2]) != 3 || n[0] < 8 || n[1] < 8 || n[2] < 8)
-    throw usage_error("--size", "expected NxNxN with every N >= 8, got '" + s + "'");
-  return n;
-}
-
 template <class F>
 double seconds(F f) {
   auto t0 = std::chrono::steady_clock::now();
@@ -49,6 +42,13 @@ double seconds(F f) {
 }
 
 }  // namespace
+
+std::array<int64_t, 3> parse_volume_size(const std::string& s) {
+  std::array<int64_t, 3> n{};
+  if (std::sscanf(s.c_str(), "%ldx%ldx%ld", &n[0], &n[1], &n[2]) != 3 || n[0] < 8 || n[1] < 8 || n[2] < 8)
+    throw usage_error("--size", "expected NxNxN with every N >= 8, got '" + s + "'");
+  return n;
+}
 
 Command bench_hessian_command(CLI::App& parent) {
   auto* app = bench_group(parent)->add_subcommand("hessian", "Time our Hessian + eigenvalues against ITK's (same volume, same threads)");
@@ -65,7 +65,7 @@ Command bench_hessian_command(CLI::App& parent) {
   app->add_option("--bench-threads", o->threads, "Threads for both")->capture_default_str()->check(CLI::PositiveNumber);
   app->add_option("--json", o->json, "Write the figures as JSON");
   return {app, [o] {
-            Volume<float> v = bench_volume(parse_size(o->size));
+            Volume<float> v = bench_volume(parse_volume_size(o->size));
             HessianOptions h;
             h.sigma_mm = o->sigma;
             h.window = o->window;

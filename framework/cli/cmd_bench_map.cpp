@@ -32,9 +32,7 @@ Command bench_map_command(CLI::App& parent) {
   app->add_option("--size", o->size, "Volume size NxNxN")->capture_default_str();
   app->add_option("--json", o->json, "Write the figures as JSON");
   return {app, [o] {
-            int64_t n[3];
-            if (std::sscanf(o->size.c_str(), "%ldx%ldx%ld", &n[0], &n[1], &n[2]) != 3)
-              throw usage_error("--size", "expected NxNxN, got '" + o->size + "'");
+            const auto n = parse_volume_size(o->size);
             auto data = generate_phantoms("coronary_tree", 1, {fmt::format("size={},{},{}", n[0], n[1], n[2])});
             const Volume<float>& image = data.front().image;
             const size_t rss_before = peak_rss_bytes();

@@ -5,6 +5,8 @@
 // sorts `stenomap --help`. The CLI is a thin layer: parse options, call the
 // libraries, print or write what they return.
 #include <CLI/CLI.hpp>
+#include <array>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -44,6 +46,9 @@ inline CLI::App* bench_group(CLI::App& parent) {
   bench->require_subcommand(1);
   return bench;
 }
+
+// "NxNxN" (each >= 8) from a --size option; a usage error otherwise.
+std::array<int64_t, 3> parse_volume_size(const std::string& text);
 
 // Every subcommand's --help ends with an example.
 inline void set_example(CLI::App* app, const std::string& example) { app->footer("Example:\n  " + example); }

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "framework/config/yaml_reader.h"
 #include "framework/registry/registry.h"
 #include "framework/util/error.h"
 
@@ -15,74 +16,14 @@ namespace stenomap {
 
 namespace {
 
-class Reader {
+class Reader : public YamlReader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& msg) const {
-    const YAML::Mark m = at.Mark();
-    if (m.is_null()) throw usage_error(file_, msg);
-    throw usage_error(fmt::format("{}:{}:{}", file_, m.line + 1, m.column + 1), msg);
-  }
-
-  // Checks that `node` is a map whose keys are all in `allowed`.
-  void keys(const YAML::Node& node, const std::string& where, const std::vector<std::string>& allowed) const {
-    if (!node.IsMap()) fail(node, fmt::format("{} must be a map", where));
-    for (const auto& kv : node) {
-      std::string k = kv.first.as<std::string>();
-      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
-        std::string hint = closest_name(k, allowed);
-        fail(kv.first, fmt::format("unknown key '{}' in {}{}", k, where,
-                                   hint.empty() ? fmt::format(" (expected one of {})", fmt::join(allowed, ", "))
-                                                : fmt::format(" (did you mean '{}'?)", hint)));
-      }
-    }
-  }
-
-  std::string scalar(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, fmt::format("'{}' must be a single value", key));
-    return n.Scalar();
-  }
-
-  int64_t integer(const YAML::Node& n, const std::string& key) const {
-    std::string s = scalar(n, key);
-    try {
-      size_t used = 0;
-      long long v = std::stoll(s, &used);
-      if (used != s.size()) throw std::invalid_argument(s);
-      return v;
-    } catch (const std::exception&) {
-      fail(n, fmt::format("'{}' must be an integer, got '{}'", key, s));
-    }
-  }
-
-  bool boolean(const YAML::Node& n, const std::string& key) const {
-    std::string s = scalar(n, key);
-    if (s == "true" || s == "yes" || s == "on") return true;
-    if (s == "false" || s == "no" || s == "off") return false;
-    fail(n, fmt::format("'{}' must be true or false, got '{}'", key, s));
-  }
-
-  // A parameter value from YAML, typed and checked by the plugin's declaration.
-  ParamValue param(const ParamSpec& spec, const YAML::Node& n) const {
-    try {
-      if (n.IsSequence()) {
-        if (spec.type != ParamType::FloatList) fail(n, fmt::format("'{}' must be a {}, not a list", spec.name, to_string(spec.type)));
-        std::string joined;
-        for (size_t i = 0; i < n.size(); ++i) joined += (i ? "," : "") + scalar(n[i], spec.name);
-        return parse_param(spec, joined);
-      }
-      if (spec.type == ParamType::String || spec.type == ParamType::Choice) return parse_param(spec, scalar(n, spec.name));
-      return parse_param(spec, scalar(n, spec.name));
-    } catch (const ParamProblem& p) {
-      fail(n, fmt::format("{}: {}", p.key, p.message));
-    }
-  }
+  using YamlReader::YamlReader;
 
   PluginUse plugin_use(const YAML::Node& node, const std::string& where, const std::string& plugin_key, PluginKind kind) const {
     keys(node, where, {plugin_key, "params"});
     if (!node[plugin_key]) fail(node, fmt::format("{} needs '{}'", where, plugin_key));
-    std::string name = scalar(node[plugin_key], plugin_key);
+    std::string name = text(node[plugin_key], plugin_key);
     const PluginInfo* info = Registry::instance().find(kind, name);
     if (!info) {
       std::string hint = closest_name(name, Registry::instance().names(kind));
@@ -102,17 +43,7 @@ class Reader {
     }
     return use;
   }
-
- private:
-  std::string file_;
 };
-
-std::vector<std::string> string_list(const Reader& r, const YAML::Node& n, const std::string& key) {
-  std::vector<std::string> out;
-  if (!n.IsSequence()) r.fail(n, fmt::format("'{}' must be a list", key));
-  for (const auto& x : n) out.push_back(r.scalar(x, key));
-  return out;
-}
 
 }  // namespace
 
@@ -146,19 +77,14 @@ nlohmann::json Experiment::resolved() const {
 
 Experiment parse_experiment(const std::string& text, const std::string& file) {
   Reader r(file);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw usage_error(fmt::format("{}:{}:{}", file, e.mark.line + 1, e.mark.column + 1), "YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = r.parse(text);
   if (!root || root.IsNull()) throw usage_error(file, "empty experiment file, expected a map with datasets and pipeline");
   r.keys(root, "the experiment", {"name", "description", "seed", "datasets", "pipeline", "sweep", "scoring", "outputs"});
 
   Experiment ex;
   ex.path = file;
-  ex.name = root["name"] ? r.scalar(root["name"], "name") : std::filesystem::path(file).stem().string();
-  if (root["description"]) ex.description = r.scalar(root["description"], "description");
+  ex.name = root["name"] ? r.text(root["name"], "name") : std::filesystem::path(file).stem().string();
+  if (root["description"]) ex.description = r.text(root["description"], "description");
   if (root["seed"]) ex.seed = r.integer(root["seed"], "seed");
 
   if (!root["datasets"]) r.fail(root, "missing 'datasets' (a list of suites, phantoms or images)");
@@ -174,12 +100,12 @@ Experiment parse_experiment(const std::string& text, const std::string& file) {
       int sources = !!item["suite"] + !!item["phantom"] + !!item["image"];
       if (sources != 1) r.fail(item, "a dataset names exactly one of suite, phantom or image");
       d.source = item["suite"] ? "suite" : item["phantom"] ? "phantom" : "image";
-      d.name = r.scalar(item[d.source], d.source);
+      d.name = r.text(item[d.source], d.source);
       if (d.source != "image" && (item["truth"] || item["segments"] || item["grades"]))
         r.fail(item, "truth, segments and grades belong to an 'image' dataset (phantoms bring their own)");
-      if (item["truth"]) d.truth = r.scalar(item["truth"], "truth");
-      if (item["segments"]) d.segments = r.scalar(item["segments"], "segments");
-      if (item["grades"]) d.grades = r.scalar(item["grades"], "grades");
+      if (item["truth"]) d.truth = r.text(item["truth"], "truth");
+      if (item["segments"]) d.segments = r.text(item["segments"], "segments");
+      if (item["grades"]) d.grades = r.text(item["grades"], "grades");
     }
     if (d.source != "image" && !Registry::instance().find(PluginKind::Phantom, d.name)) {
       std::string hint = closest_name(d.name, Registry::instance().names(PluginKind::Phantom));
@@ -199,7 +125,7 @@ Experiment parse_experiment(const std::string& text, const std::string& file) {
   if (const YAML::Node sw = root["sweep"]) {
     r.keys(sw, "sweep", {"mode", "axes"});
     if (sw["mode"]) {
-      ex.sweep_mode = r.scalar(sw["mode"], "mode");
+      ex.sweep_mode = r.text(sw["mode"], "mode");
       if (ex.sweep_mode != "grid" && ex.sweep_mode != "zip") r.fail(sw["mode"], fmt::format("sweep mode '{}' is not grid or zip", ex.sweep_mode));
     }
     if (sw["axes"]) {
@@ -208,7 +134,7 @@ Experiment parse_experiment(const std::string& text, const std::string& file) {
         r.keys(ax, "a sweep axis", {"param", "values", "from", "to", "step"});
         if (!ax["param"]) r.fail(ax, "a sweep axis needs 'param'");
         SweepAxis a;
-        std::string p = r.scalar(ax["param"], "param");
+        std::string p = r.text(ax["param"], "param");
         a.target = "pipeline";
         if (p.rfind("scoring.", 0) == 0) {
           if (!ex.has_scoring) r.fail(ax["param"], "sweeps a scoring parameter but there is no 'scoring' section");
@@ -233,14 +159,7 @@ Experiment parse_experiment(const std::string& text, const std::string& file) {
           for (const auto& v : ax["values"]) a.values.push_back(r.param(*it, v));
         } else {
           if (!ax["from"] || !ax["to"] || !ax["step"]) r.fail(ax, "a sweep axis needs 'values' or all of from, to, step");
-          auto num = [&](const char* k) {
-            try {
-              return std::stod(r.scalar(ax[k], k));
-            } catch (const std::exception&) {
-              r.fail(ax[k], fmt::format("'{}' must be a number", k));
-            }
-          };
-          double from = num("from"), to = num("to"), step = num("step");
+          const double from = r.number(ax["from"], "from"), to = r.number(ax["to"], "to"), step = r.number(ax["step"], "step");
           if (step <= 0 || to < from) r.fail(ax["step"], "need step > 0 and to >= from");
           long count = std::lround(std::floor((to - from) / step + 1e-9)) + 1;
           if (count > 10000) r.fail(ax["step"], "the range gives more than 10000 values");
@@ -267,14 +186,14 @@ Experiment parse_experiment(const std::string& text, const std::string& file) {
     if (const YAML::Node t = out["table"]) {
       r.keys(t, "outputs.table", {"column", "rows"});
       if (t["column"]) {
-        ex.outputs.table_column = r.scalar(t["column"], "column");
+        ex.outputs.table_column = r.text(t["column"], "column");
         bool swept = std::any_of(ex.axes.begin(), ex.axes.end(), [&](auto& a) {
           return a.param == ex.outputs.table_column || "scoring." + a.param == ex.outputs.table_column;
         });
         if (!swept && ex.outputs.table_column != "dataset")
           r.fail(t["column"], fmt::format("table column '{}' is neither a swept parameter nor 'dataset'", ex.outputs.table_column));
       }
-      if (t["rows"]) ex.outputs.table_rows = string_list(r, t["rows"], "rows");
+      if (t["rows"]) ex.outputs.table_rows = r.texts(t["rows"], "rows");
     }
     if (out["save_maps"]) ex.outputs.save_maps = r.boolean(out["save_maps"], "save_maps");
     if (out["report"]) ex.outputs.report = r.boolean(out["report"], "report");

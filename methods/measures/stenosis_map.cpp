@@ -88,24 +88,22 @@ StenosisMapParams StenosisMapParams::from(const ParamSet& p) {
   return m;
 }
 
-HessianOptions StenosisMapParams::vessel_hessian() const {
+HessianOptions StenosisMapParams::pass_hessian(double sigma_mm, int window) const {
   HessianOptions o;
-  o.sigma_mm = vessel.sigma_mm;
-  o.window = vessel.window;
+  o.sigma_mm = sigma_mm;
+  o.window = window;
   o.scale_normalized = scale_normalized;
   o.intensity_scale = pre.intensity_scale();
+  return o;
+}
+
+HessianOptions StenosisMapParams::vessel_hessian() const {
+  HessianOptions o = pass_hessian(vessel.sigma_mm, vessel.window);
   o.gradient = vessel.line.gradient_test;
   return o;
 }
 
-HessianOptions StenosisMapParams::stenosis_hessian() const {
-  HessianOptions o;
-  o.sigma_mm = stenosis.sigma_mm;
-  o.window = stenosis.window;
-  o.scale_normalized = scale_normalized;
-  o.intensity_scale = pre.intensity_scale();
-  return o;
-}
+HessianOptions StenosisMapParams::stenosis_hessian() const { return pass_hessian(stenosis.sigma_mm, stenosis.window); }
 
 namespace {
 

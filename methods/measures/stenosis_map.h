@@ -40,6 +40,7 @@ struct StenosisMapParams {
   static StenosisMapParams from(const ParamSet& p);
   HessianOptions vessel_hessian() const;
   HessianOptions stenosis_hessian() const;
+  HessianOptions pass_hessian(double sigma_mm, int window) const;  // the options both passes share
 };
 
 struct StenosisMapResult {

@@ -10,7 +10,7 @@ set_property(GLOBAL APPEND PROPERTY STENOMAP_CLI_LIBS stenomap_texture)
 # The exploration of §4.4 (config, selections, parallel coordinates, outputs) and the
 # `multidim` TF strategy; both need the renderer core.
 add_library(stenomap_explore STATIC explore_config.cpp selection.cpp parallel_coordinates.cpp exploration.cpp)
-target_link_libraries(stenomap_explore PUBLIC stenomap_texture stenomap_render stenomap_io stenomap_opencv PRIVATE yaml-cpp)
+target_link_libraries(stenomap_explore PUBLIC stenomap_texture stenomap_render stenomap_io stenomap_config stenomap_opencv PRIVATE yaml-cpp)
 stenomap_plugin_library(stenomap_multidim_tf multidim_strategy.cpp)
 target_link_libraries(stenomap_multidim_tf PUBLIC stenomap_render)
 set_property(GLOBAL APPEND PROPERTY STENOMAP_CLI_LIBS stenomap_explore stenomap_multidim_tf)

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "framework/config/yaml_reader.h"
 #include "framework/registry/parameter.h"
 #include "framework/render/paraview_preset.h"
 #include "framework/util/error.h"
@@ -16,55 +17,14 @@ namespace stenomap::texture {
 
 namespace {
 
-class Reader {
+class Reader : public YamlReader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  using YamlReader::YamlReader;
 
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& msg) const {
-    const YAML::Mark m = at.Mark();
-    if (m.is_null()) throw usage_error(file_, msg);
-    throw usage_error(fmt::format("{}:{}:{}", file_, m.line + 1, m.column + 1), msg);
-  }
-
-  void keys(const YAML::Node& node, const std::string& where, const std::vector<std::string>& allowed) const {
-    if (!node.IsMap()) fail(node, fmt::format("{} must be a map", where));
-    for (const auto& kv : node) {
-      std::string k = kv.first.as<std::string>();
-      if (std::find(allowed.begin(), allowed.end(), k) != allowed.end()) continue;
-      std::string hint = closest_name(k, allowed);
-      fail(kv.first, fmt::format("unknown key '{}' in {}{}", k, where,
-                                 hint.empty() ? fmt::format(" (expected one of {})", fmt::join(allowed, ", "))
-                                              : fmt::format(" (did you mean '{}'?)", hint)));
-    }
-  }
-
-  template <class T>
-  T value(const YAML::Node& n, const std::string& key, const char* expected) const {
-    if (!n.IsScalar()) fail(n, fmt::format("'{}' must be {}", key, expected));
-    try {
-      return n.as<T>();
-    } catch (const YAML::Exception&) {
-      fail(n, fmt::format("'{}' must be {}, got '{}'", key, expected, n.Scalar()));
-    }
-  }
-  double number(const YAML::Node& n, const std::string& key) const { return value<double>(n, key, "a number"); }
-  int integer(const YAML::Node& n, const std::string& key, int lo, int hi) const {
-    int v = value<int>(n, key, "an integer");
-    if (v < lo || v > hi) fail(n, fmt::format("'{}' must be in {}..{}, got {}", key, lo, hi, v));
-    return v;
-  }
   double probability(const YAML::Node& n, const std::string& key) const {
     double v = number(n, key);
     if (!(v > 0 && v < 1)) fail(n, fmt::format("'{}' must be in (0, 1), got {}", key, v));
     return v;
-  }
-  std::string text(const YAML::Node& n, const std::string& key) const { return value<std::string>(n, key, "a string"); }
-
-  std::vector<double> numbers(const YAML::Node& n, const std::string& key, size_t count) const {
-    if (!n.IsSequence() || n.size() != count) fail(n, fmt::format("'{}' must be a list of {} numbers", key, count));
-    std::vector<double> out;
-    for (const auto& e : n) out.push_back(number(e, key));
-    return out;
   }
   std::array<double, 2> range(const YAML::Node& n, const std::string& key) const {
     auto v = numbers(n, key, 2);
@@ -95,9 +55,6 @@ class Reader {
     for (const auto& kv : n) out[axis(kv.first, key)] = range(kv.second, key + "." + kv.first.Scalar());
     return out;
   }
-
- private:
-  std::string file_;
 };
 
 render::TransferFunction1D read_tf1d(const Reader& r, const YAML::Node& n, const std::string& dir) {
@@ -154,7 +111,7 @@ void read_features(const Reader& r, const YAML::Node& n, ExploreConfig& c) {
     if (v != "selected" && v != "all") r.fail(n["neighbourhood"], "'features.neighbourhood' must be selected or all");
     f.neighbourhood_selected = v == "selected";
   }
-  if (n["cache"]) c.cache = r.value<bool>(n["cache"], "features.cache", "true or false");
+  if (n["cache"]) c.cache = r.boolean(n["cache"], "features.cache");
 }
 
 void read_selection(const Reader& r, const YAML::Node& n, SelectionSpec& s) {
@@ -210,7 +167,7 @@ ExploreConfig parse_node(const YAML::Node& root, const std::string& name, const 
          {"name", "description", "seed", "dataset", "tf1d", "features", "axes", "invert", "ranges", "selection",
           "highlight", "context_opacity", "pcp", "render"});
   c.name = root["name"] ? r.text(root["name"], "name") : std::filesystem::path(name).stem().string();
-  if (root["seed"]) c.seed = r.value<int64_t>(root["seed"], "seed", "an integer");
+  if (root["seed"]) c.seed = r.integer(root["seed"], "seed");
   if (root["dataset"]) {
     r.keys(root["dataset"], "dataset", {"phantom"});
     if (root["dataset"]["phantom"]) c.phantom = r.text(root["dataset"]["phantom"], "dataset.phantom");
@@ -280,12 +237,7 @@ nlohmann::json ExploreConfig::resolved() const {
 }
 
 ExploreConfig parse_explore_config(const std::string& text, const std::string& name, const std::string& dir) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw usage_error(fmt::format("{}:{}:{}", name, e.mark.line + 1, e.mark.column + 1), e.msg);
-  }
+  const YAML::Node root = Reader(name).parse(text);
   if (!root.IsMap()) throw usage_error(name, "expected a YAML map at the top level");
   return parse_node(root, name, dir);
 }

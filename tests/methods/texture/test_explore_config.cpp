@@ -48,7 +48,7 @@ TEST_CASE("explore config errors name the file, the line and the key", "[explore
   REQUIRE_THROWS_WITH(parse_explore_config(with("method: brush", "method: lasso"), "cfg.yaml"),
                       Catch::Contains("'selection.method' must be roi, brush or kmeans"));
   REQUIRE_THROWS_WITH(parse_explore_config(with("r_max: 4", "r_max: 0"), "cfg.yaml"),
-                      Catch::Contains("'features.r_max' must be in 1..32"));
+                      Catch::Contains("'features.r_max' must be in [1, 32]"));
   REQUIRE_THROWS_WITH(parse_explore_config("selection: {method: kmeans}\n", "cfg.yaml"), Catch::Contains("missing 'tf1d'"));
   try {
     parse_explore_config(with("[9, 100]", "[100, 9]"), "cfg.yaml");
