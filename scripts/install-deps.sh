@@ -12,6 +12,7 @@ packages=(
   zlib1g-dev libgdcm-tools
   libboost-dev  # Boost.Math (Student-t quantiles of the Welch test, methods/texture)
   python3 python3-numpy python3-scipy python3-skimage
+  slurm-wlm munge
 )
 
 missing=()

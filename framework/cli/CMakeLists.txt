@@ -3,6 +3,6 @@
 # Plugin libraries are OBJECT libraries (cmake/plugins.cmake) so their registrations
 # are linked in.
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(stenomap main.cpp sweep_backend.cpp ${command_sources})
+add_executable(stenomap main.cpp sweep_backend.cpp slurm_scripts.cpp ${command_sources})
 get_property(cli_libs GLOBAL PROPERTY STENOMAP_CLI_LIBS)
 target_link_libraries(stenomap PRIVATE ${cli_libs} CLI11::CLI11 TBB::tbb)

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include "framework/cli/command.h"
+#include "framework/cli/slurm_scripts.h"
 #include "framework/cli/sweep_backend.h"
 #include "framework/config/experiment.h"
 #include "framework/util/error.h"
@@ -13,7 +14,8 @@ Command sweep_command(CLI::App& parent) {
   set_example(app, "stenomap sweep experiments/table3_8.yaml -o out/table3_8");
   struct Opts {
     std::string config, out, shard;
-    bool dry_run = false, resume = false;
+    bool dry_run = false, resume = false, emit_slurm = false;
+    size_t shards = 0;
   };
   auto o = std::make_shared<Opts>();
   app->add_option("experiment", o->config, "Experiment YAML")->required();
@@ -21,9 +23,18 @@ Command sweep_command(CLI::App& parent) {
   app->add_flag("--dry-run", o->dry_run, "Validate and print the plan (datasets x points); run nothing");
   app->add_flag("--resume", o->resume, "Continue an interrupted sweep in the same folder");
   app->add_option("--shard", o->shard, "Run the i-th of N deterministic blocks of the (dataset, point) pairs, i/N");
+  app->add_flag("--emit-slurm", o->emit_slurm,
+                "Write <dir>/sweep.sbatch (a Slurm job array over the shards), merge.sbatch and submit.sh; run nothing");
+  app->add_option("--shards", o->shards, "Shards of the Slurm job array (default: one per dataset)");
   return {app, [o] {
             Experiment ex = load_experiment(o->config);
             if (o->out.empty() && !o->dry_run) throw usage_error("-o", "an output folder is required (or use --dry-run)");
+            if (o->emit_slurm) {
+              if (o->out.empty()) throw usage_error("-o", "--emit-slurm needs the output folder");
+              const std::string submit = emit_slurm_scripts(o->config, o->out, o->shards);
+              fmt::print("wrote {} (run it on the cluster's login node: bash {})\n", submit, submit);
+              return 0;
+            }
             SweepOptions opt{o->out, o->resume, Shard::parse(o->shard), o->dry_run};
             SweepSummary s = run_experiment(ex, opt);
             if (!o->dry_run)
