@@ -46,6 +46,8 @@ TEST_CASE("every bad input gives one clear error line, a non-zero exit and no ou
   test::write_file(t / "unknown_key.yaml", "datasets: [a]\npipline: {}\n");
   test::write_file(t / "wrong_type.yaml", "seed: many\n");
   test::write_file(t / "empty.yaml", "");
+  test::write_file(t / "out_of_range.yaml", "datasets: [three_stenoses]\npipeline: {measure: stenosis_map, params: {T_noise: 20}}\n");
+  test::write_file(t / "unknown_plugin.yaml", "datasets: [three_stenoses]\npipeline: {measure: stenosis_mapp}\n");
 
   const std::vector<BadInput> cases{
       {"missing file", "info " + d + "/nope.mha", 1, d + "/nope.mha: no such file"},
@@ -60,6 +62,9 @@ TEST_CASE("every bad input gives one clear error line, a non-zero exit and no ou
       {"unknown key", "validate " + d + "/unknown_key.yaml", 2, "unknown_key.yaml:2:1: unknown key 'pipline'"},
       {"wrong type", "validate " + d + "/wrong_type.yaml", 2, "wrong_type.yaml:1:7: 'seed' must be an integer"},
       {"empty config", "validate " + d + "/empty.yaml", 2, "empty experiment file"},
+      {"out-of-range value", "validate " + d + "/out_of_range.yaml", 2, "out_of_range.yaml:2:53: T_noise: value 20 is out of range"},
+      {"unknown plugin", "validate " + d + "/unknown_plugin.yaml", 2, "unknown measure plugin 'stenosis_mapp' (did you mean 'stenosis_map'?)"},
+      {"out-of-range --set", "map " + d + "/nan.mha -o " + d + "/out.mha --set T_blob=-1", 2, "--set T_blob: value -1 is out of range"},
       {"missing config", "validate " + d + "/nope.yaml", 2, "nope.yaml: no such file"},
       {"bad option value", "convert a.mha b.mha --type double", 2, "--type"},
       {"unknown subcommand", "frobnicate", 2, "stenomap: error: command line"},
