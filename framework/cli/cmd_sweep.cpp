@@ -13,7 +13,7 @@ Command sweep_command(CLI::App& parent) {
   auto* app = parent.add_subcommand("sweep", "Run an experiment's parameter sweep over its datasets and score every point");
   set_example(app, "stenomap sweep experiments/table3_8.yaml -o out/table3_8");
   struct Opts {
-    std::string config, out, shard;
+    std::string config, out, shard, cache_dir;
     bool dry_run = false, resume = false, emit_slurm = false;
     size_t shards = 0;
   };
@@ -23,6 +23,8 @@ Command sweep_command(CLI::App& parent) {
   app->add_flag("--dry-run", o->dry_run, "Validate and print the plan (datasets x points); run nothing");
   app->add_flag("--resume", o->resume, "Continue an interrupted sweep in the same folder");
   app->add_option("--shard", o->shard, "Run the i-th of N deterministic blocks of the (dataset, point) pairs, i/N");
+  app->add_option("--cache-dir", o->cache_dir,
+                  "Keep eigen fields on disk here, keyed by input hash, sigma, window and normalisation, so later runs reuse them");
   app->add_flag("--emit-slurm", o->emit_slurm,
                 "Write <dir>/sweep.sbatch (a Slurm job array over the shards), merge.sbatch and submit.sh; run nothing");
   app->add_option("--shards", o->shards, "Shards of the Slurm job array (default: one per dataset)");
@@ -36,7 +38,7 @@ Command sweep_command(CLI::App& parent) {
               return 0;
             }
             SweepOptions opt{o->out, o->resume, Shard::parse(o->shard), o->dry_run};
-            SweepSummary s = run_experiment(ex, opt);
+            SweepSummary s = run_experiment(ex, opt, o->cache_dir);
             if (!o->dry_run)
               fmt::print("{}: {} rows ({} run now) over {} datasets x {} points, {} Hessian computations, {:.1f} s -> {}\n",
                          ex.name, s.rows, s.rows_run, s.datasets, s.points, s.hessian_computations, s.wall_s, o->out);

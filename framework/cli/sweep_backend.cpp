@@ -72,10 +72,10 @@ std::vector<SweepDataset> load_datasets(const DatasetSpec& spec, int64_t seed) {
 
 }  // namespace
 
-SweepBackend plugin_sweep_backend() {
+SweepBackend plugin_sweep_backend(const std::string& cache_dir) {
   SweepBackend b;
   b.load = load_datasets;
-  b.make_cache = [] { return std::static_pointer_cast<void>(std::make_shared<EigenFieldCache>()); };
+  b.make_cache = [cache_dir] { return std::static_pointer_cast<void>(std::make_shared<EigenFieldCache>(cache_dir)); };
   b.computations = [](const std::shared_ptr<void>& c) { return static_cast<EigenFieldCache*>(c.get())->computations(); };
   b.measure = [](const SweepDataset& d, const std::string& measure, const ParamSet& p, const std::shared_ptr<void>& c) {
     MeasureContext ctx{static_cast<EigenFieldCache*>(c.get())};
@@ -98,8 +98,8 @@ SweepBackend plugin_sweep_backend() {
   return b;
 }
 
-SweepSummary run_experiment(const Experiment& ex, const SweepOptions& opt) {
-  SweepSummary s = run_sweep(ex, plugin_sweep_backend(), opt);
+SweepSummary run_experiment(const Experiment& ex, const SweepOptions& opt, const std::string& cache_dir) {
+  SweepSummary s = run_sweep(ex, plugin_sweep_backend(cache_dir), opt);
   if (opt.dry_run) return s;
   auto rows = read_result_rows((fs::path(opt.out_dir) / "results.jsonl").string());
   const std::string column = ex.outputs.table_column.empty() ? "dataset" : ex.outputs.table_column;

@@ -5,9 +5,10 @@
 
 namespace stenomap::cli {
 
-SweepBackend plugin_sweep_backend();
+// cache_dir: where eigen fields are kept on disk between runs ("": memory only).
+SweepBackend plugin_sweep_backend(const std::string& cache_dir = "");
 
 // Runs an experiment into `opt.out_dir` and writes its table (table.md, table.csv).
-SweepSummary run_experiment(const Experiment& ex, const SweepOptions& opt);
+SweepSummary run_experiment(const Experiment& ex, const SweepOptions& opt, const std::string& cache_dir = "");
 
 }  // namespace stenomap::cli

@@ -93,3 +93,14 @@ TEST_CASE("merged shards give the rows and table of a single run", "[sweep][cli]
   CHECK(rows_of(t / "merged") == rows_of(t / "full"));
   CHECK(test::read_file(t / "merged/table.md") == test::read_file(t / "full/table.md"));
 }
+
+TEST_CASE("eigen fields cached on disk are reused by a later sweep", "[sweep][cli]") {
+  test::TempDir t;
+  test::write_file(t / "exp.yaml", kExperiment);
+  const std::string cache = " --cache-dir " + (t / "cache");
+  REQUIRE(test::run_cli("--quiet sweep " + (t / "exp.yaml") + " -o " + (t / "a") + cache).exit_code == 0);
+  REQUIRE(test::run_cli("--quiet sweep " + (t / "exp.yaml") + " -o " + (t / "b") + cache).exit_code == 0);
+  CHECK(read_json(t / "a/summary.json")["hessian_computations"] == 4);
+  CHECK(read_json(t / "b/summary.json")["hessian_computations"] == 0);
+  CHECK(rows_of(t / "a") == rows_of(t / "b"));
+}
