@@ -4,6 +4,7 @@
 #include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
 #include <random>
 
@@ -56,25 +57,34 @@ Command bench_hessian_command(CLI::App& parent) {
   struct Opts {
     std::string size = "256x256x128", json;
     double sigma = 0.875;
-    int threads = 2, window = 13;
+    int threads = 2, window = 13, repeat = 3;
   };
   auto o = std::make_shared<Opts>();
   app->add_option("--size", o->size, "Volume size NxNxN")->capture_default_str();
   app->add_option("--sigma", o->sigma, "Gaussian scale in mm")->capture_default_str()->check(CLI::PositiveNumber);
   app->add_option("--window", o->window, "Our kernel window (voxels, odd)")->capture_default_str();
   app->add_option("--bench-threads", o->threads, "Threads for both")->capture_default_str()->check(CLI::PositiveNumber);
+  app->add_option("--repeat", o->repeat, "Runs of each; the median is reported")->capture_default_str()->check(CLI::Range(1, 20));
   app->add_option("--json", o->json, "Write the figures as JSON");
   return {app, [o] {
             Volume<float> v = bench_volume(parse_volume_size(o->size));
             HessianOptions h;
             h.sigma_mm = o->sigma;
             h.window = o->window;
-            double ours = 0, itk = 0;
+            // Alternate the two so that machine load drifts affect both alike; medians.
+            std::vector<double> ours_runs, itk_runs;
             tbb::task_arena arena(o->threads);
-            arena.execute([&] { ours = seconds([&] { compute_eigen_fields(v, h); }); });
-            itk = seconds([&] { itk_eigen_fields(v, o->sigma, o->threads); });
+            for (int i = 0; i < o->repeat; ++i) {
+              arena.execute([&] { ours_runs.push_back(seconds([&] { compute_eigen_fields(v, h); })); });
+              itk_runs.push_back(seconds([&] { itk_eigen_fields(v, o->sigma, o->threads); }));
+            }
+            auto median = [](std::vector<double> x) {
+              std::sort(x.begin(), x.end());
+              return x[x.size() / 2];
+            };
+            const double ours = median(ours_runs), itk = median(itk_runs);
             const double mvox = static_cast<double>(v.voxels()) / 1e6;
-            nlohmann::json r{{"size", o->size}, {"sigma_mm", o->sigma}, {"window", o->window}, {"threads", o->threads},
+            nlohmann::json r{{"size", o->size}, {"sigma_mm", o->sigma}, {"window", o->window}, {"threads", o->threads}, {"repeat", o->repeat}, {"ours_runs_s", ours_runs}, {"itk_runs_s", itk_runs},
                              {"ours_s", ours}, {"itk_s", itk}, {"ratio", itk / ours},
                              {"ours_mvoxel_per_s", mvox / ours}, {"itk_mvoxel_per_s", mvox / itk}};
             fmt::print("ours {:.3f} s ({:.1f} Mvoxel/s), ITK {:.3f} s ({:.1f} Mvoxel/s), ratio itk/ours {:.2f}\n", ours,

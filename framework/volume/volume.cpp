@@ -4,12 +4,26 @@
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/parallel_reduce.h>
 
+#include <sys/mman.h>
+
 #include <algorithm>
+#include <cstdlib>
+#include <new>
 #include <limits>
 
 #include "framework/util/error.h"
 
 namespace stenomap {
+
+std::shared_ptr<void> allocate_voxels(size_t bytes) {
+  constexpr size_t kHuge = size_t(2) << 20;
+  if (bytes < kHuge) return std::shared_ptr<void>(::operator new(std::max<size_t>(bytes, 1)), [](void* p) { ::operator delete(p); });
+  const size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
+  void* p = std::aligned_alloc(kHuge, rounded);
+  if (!p) throw std::bad_alloc();
+  ::madvise(p, rounded, MADV_HUGEPAGE);  // advisory: ignored where THP is off
+  return std::shared_ptr<void>(p, [](void* q) { std::free(q); });
+}
 
 bool Geometry::same_grid(const Geometry& o, double tol) const {
   if (size != o.size) return false;

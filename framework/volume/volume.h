@@ -30,14 +30,18 @@ struct Geometry {
   std::string describe() const;  // "512x512x300 @ 0.35x0.35x0.45 mm"
 };
 
+// Voxel storage: large blocks are 2 MiB aligned and advised for transparent huge pages,
+// so first touch faults once per 2 MiB instead of once per 4 KiB (page faults dominated
+// filling whole-volume fields on this VM).
+std::shared_ptr<void> allocate_voxels(size_t bytes);
+
 template <class T>
 class Volume {
  public:
   using value_type = T;
 
   Volume() = default;
-  explicit Volume(const Geometry& g, T fill = T{})
-      : geometry_(g), owner_(new T[g.voxels()], std::default_delete<T[]>()) {
+  explicit Volume(const Geometry& g, T fill = T{}) : geometry_(g), owner_(allocate_voxels(g.voxels() * sizeof(T))) {
     data_ = static_cast<T*>(owner_.get());
     std::fill(data_, data_ + g.voxels(), fill);
   }
