@@ -10,6 +10,7 @@
 #include "framework/registry/registry.h"
 #include "framework/util/provenance.h"
 #include "phantoms/builtin_params.h"
+#include "phantoms/dataset_meta.h"
 #include "phantoms/imaging.h"
 #include "phantoms/phantom.h"
 #include "phantoms/seeds.h"
@@ -67,23 +68,16 @@ PhantomDataset brain_tumor_like(const ParamSet& p, uint64_t seed) {
   gaussian_blur(d.image, p.get_float("blur_mm"));
   add_noise(d.image, p.get_float("noise_hu"), 0, mix_seed(seed, 3));
 
-  d.meta = {{"name", d.name},
-            {"generator_version", kPhantomGeneratorVersion},
-            {"code_version", code_version()},
-            {"seed", seed},
-            {"size", g.size},
-            {"spacing", g.spacing},
-            {"origin", g.origin},
-            {"direction", g.direction},
-            {"units", "arbitrary (MR-like)"},
-            {"regions",
-             {{{"label", 1}, {"segment", 2}, {"name", "tumour"}, {"mean", kTissueMean}, {"texture_std", p.get_float("tumour_std")},
-               {"texture_correlation_mm", p.get_float("tumour_correlation_mm")}, {"radius_mm", radius},
-               {"centre_mm", {tumour_centre.x(), tumour_centre.y(), tumour_centre.z()}}},
-              {{"label", 0}, {"segment", 1}, {"name", "tissue"}, {"mean", kTissueMean}, {"texture_std", p.get_float("tissue_std")},
-               {"texture_correlation_mm", p.get_float("tissue_correlation_mm")}}}},
-            {"segments", {{{"id", 1}, {"name", "tissue"}}, {{"id", 2}, {"name", "tumour"}}}},
-            {"stenoses", nlohmann::json::array()}};
+  d.meta = dataset_header(d.name, g, seed, "arbitrary (MR-like)");
+  d.meta["regions"] = {{{"label", 1}, {"segment", 2}, {"name", "tumour"}, {"mean", kTissueMean},
+                        {"texture_std", p.get_float("tumour_std")},
+                        {"texture_correlation_mm", p.get_float("tumour_correlation_mm")}, {"radius_mm", radius},
+                        {"centre_mm", {tumour_centre.x(), tumour_centre.y(), tumour_centre.z()}}},
+                       {{"label", 0}, {"segment", 1}, {"name", "tissue"}, {"mean", kTissueMean},
+                        {"texture_std", p.get_float("tissue_std")},
+                        {"texture_correlation_mm", p.get_float("tissue_correlation_mm")}}};
+  d.meta["segments"] = {{{"id", 1}, {"name", "tissue"}}, {{"id", 2}, {"name", "tumour"}}};
+  d.meta["stenoses"] = nlohmann::json::array();
   return d;
 }
 

@@ -63,18 +63,18 @@ nlohmann::json describe_stenosis(const Scene& scene, const SceneSampler& sampler
 
 }  // namespace
 
+nlohmann::json dataset_header(const std::string& name, const Geometry& g, uint64_t seed, const std::string& units) {
+  return {{"name", name},       {"generator_version", kPhantomGeneratorVersion},
+          {"code_version", code_version()}, {"seed", seed},
+          {"size", g.size},     {"spacing", g.spacing},
+          {"origin", g.origin}, {"direction", g.direction},
+          {"units", units}};
+}
+
 nlohmann::json describe_dataset(const Scene& scene, const SceneSampler& sampler, const std::vector<int64_t>& plaque_voxels,
                                 const std::vector<int64_t>& calcium_voxels, uint64_t seed) {
   const Geometry& g = scene.grid;
-  nlohmann::json j{{"name", scene.name},
-                   {"generator_version", kPhantomGeneratorVersion},
-                   {"code_version", code_version()},
-                   {"seed", seed},
-                   {"size", g.size},
-                   {"spacing", g.spacing},
-                   {"origin", g.origin},
-                   {"direction", g.direction},
-                   {"units", "HU"}};
+  nlohmann::json j = dataset_header(scene.name, g, seed, "HU");
   j["imaging"] = {{"blur_mm", scene.imaging.blur_mm},
                   {"noise_hu", scene.imaging.noise_hu},
                   {"noise_correlation_mm", scene.imaging.noise_correlation_mm},
