@@ -9,7 +9,7 @@
 
 #include "framework/io/image_io.h"
 #include "framework/render/mpr.h"
-#include "framework/render/paraview_preset.h"
+#include "framework/render/render_panel.h"
 #include "framework/render/scene_inputs.h"
 #include "framework/util/atomic_file.h"
 #include "framework/util/error.h"
@@ -19,46 +19,6 @@ namespace stenomap::render {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Reads typed values from the YAML with errors naming file:line and the key.
-class FigureReader {
- public:
-  explicit FigureReader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& why) const {
-    const YAML::Mark m = at.Mark();
-    throw usage_error(fmt::format("{}:{}: {}", file_, m.line + 1, key), why);
-  }
-  void keys(const YAML::Node& n, const std::string& where, const std::vector<std::string>& allowed) const {
-    if (!n.IsMap()) fail(n, where, "expected a map of keys");
-    for (const auto& kv : n) {
-      auto k = kv.first.as<std::string>();
-      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
-        std::string hint = closest_name(k, allowed);
-        fail(kv.first, where + "." + k, hint.empty() ? "unknown key" : fmt::format("unknown key (did you mean '{}'?)", hint));
-      }
-    }
-  }
-  template <class T>
-  T scalar(const YAML::Node& n, const std::string& key, T fallback, const char* expected) const {
-    if (!n[key]) return fallback;
-    try {
-      return n[key].as<T>();
-    } catch (const YAML::Exception&) {
-      fail(n[key], key, fmt::format("expected {}", expected));
-    }
-  }
-  std::vector<double> numbers(const YAML::Node& n, const std::string& key, std::vector<double> fallback, size_t count) const {
-    if (!n[key]) return fallback;
-    auto v = scalar<std::vector<double>>(n, key, {}, "a list of numbers");
-    if (v.size() != count) fail(n[key], key, fmt::format("expected a list of {} numbers", count));
-    return v;
-  }
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-};
 
 std::string resolve(const std::string& base, const std::string& path) {
   return fs::path(path).is_absolute() ? path : (fs::path(base) / path).lexically_normal().string();
@@ -75,21 +35,16 @@ struct Loaded {
     auto it = maps.find(path);
     return it != maps.end() ? it->second : maps.emplace(path, read_unit_map(path, read_header(path).geometry)).first->second;
   }
+  std::map<std::string, Volume<uint8_t>> selections;
+  const Volume<uint8_t>& selection(const std::string& path) {
+    auto it = selections.find(path);
+    return it != selections.end() ? it->second : selections.emplace(path, read_volume<uint8_t>(path)).first->second;
+  }
   const Volume<float>& map(const std::string& path, const Geometry& like) {
     auto it = maps.find(path);
     return it != maps.end() ? it->second : maps.emplace(path, read_unit_map(path, like)).first->second;
   }
 };
-
-// A parameter value as `--set` text: scalars as written, lists joined with commas.
-std::string scalar_text(const YAML::Node& n) {
-  if (!n.IsSequence()) return n.as<std::string>();
-  std::string s;
-  for (const auto& e : n) s += (s.empty() ? "" : ",") + e.as<std::string>();
-  return s;
-}
-
-Rgb rgb_of(const std::vector<double>& v) { return {float(v[0]), float(v[1]), float(v[2])}; }
 
 Image render_panel(const FigureReader& r, const YAML::Node& p, const std::string& yaml_dir, const FigureRun& run,
                    Backend backend, std::array<int, 2> size, Loaded& loaded, std::map<Backend, std::unique_ptr<Renderer>>& renderers) {
@@ -118,38 +73,19 @@ Image render_panel(const FigureReader& r, const YAML::Node& p, const std::string
     return render_mpr(volume, o);
   }
 
+  RenderPanel panel = read_render_panel(r, p, yaml_dir, data, size);
   RenderScene scene;
   scene.intensity = volume;
-  scene.tf = read_paraview_preset(resolve(yaml_dir, r.scalar<std::string>(p, "tf", "", "a path")));
-  std::vector<std::string> assignments;
-  if (p["set"]) {
-    if (!p["set"].IsMap()) r.fail(p["set"], "set", "expected a map of parameter: value");
-    for (const auto& kv : p["set"]) assignments.push_back(kv.first.as<std::string>() + "=" + scalar_text(kv.second));
-  }
+  scene.tf = panel.tf;
   ClassificationInputs inputs;
   inputs.stenosis_map = map;
+  if (!panel.selection.empty()) inputs.selection = loaded.selection(panel.selection);
   try {
-    scene.strategy = make_strategy(r.scalar<std::string>(p, "strategy", "tf1d", "a strategy name"), assignments, inputs);
+    scene.strategy = make_strategy(panel.strategy, panel.assignments(), inputs);
   } catch (const Error& e) {
     r.fail(p["strategy"] ? p["strategy"] : p, "strategy", e.what());
   }
-  ViewSettings view;
-  view.width = size[0];
-  view.height = size[1];
-  auto cam = r.numbers(p, "camera", {0, 0, 1}, 3);
-  view.camera.azimuth_deg = cam[0];
-  view.camera.elevation_deg = cam[1];
-  view.camera.zoom = cam[2];
-  view.camera.perspective = r.scalar<bool>(p, "perspective", false, "true or false");
-  if (p["look_at"]) {
-    auto at = r.numbers(p, "look_at", {}, 3);
-    view.camera.look_at = std::array<double, 3>{at[0], at[1], at[2]};
-  }
-  view.background = rgb_of(r.numbers(p, "background", {0, 0, 0}, 3));
-  auto clip = r.numbers(p, "clip", {0, 0, 0, 1, 1, 1}, 6);
-  view.clip = {{float(clip[0]), float(clip[1]), float(clip[2])}, {float(clip[3]), float(clip[4]), float(clip[5])}};
-  view.step_voxels = r.scalar<float>(p, "step", view.step_voxels, "a step in voxels");
-  if (!(view.step_voxels > 0.01f)) r.fail(p["step"], "step", "expected a step above 0.01 voxels");
+  const ViewSettings& view = panel.view;
 
   auto& renderer = renderers[backend];
   if (!renderer) renderer = make_renderer(backend);
@@ -192,7 +128,8 @@ std::string render_figure(const std::string& yaml_path, const std::string& out_d
   } catch (const YAML::ParserException& e) {
     throw usage_error(fmt::format("{}:{}", yaml_path, e.mark.line + 1), "YAML syntax error: " + e.msg);
   }
-  r.keys(root, "figure", {"title", "panel_size", "backend", "panels"});
+  // `view` holds what `stenomap view` saves besides its 3D panel; a figure ignores it.
+  r.keys(root, "figure", {"title", "panel_size", "backend", "panels", "view"});
   auto size = r.numbers(root, "panel_size", {320, 320}, 2);
   if (size[0] < 8 || size[1] < 8 || size[0] > 8192 || size[1] > 8192)
     r.fail(root["panel_size"], "panel_size", "expected a width and height between 8 and 8192 pixels");
@@ -215,9 +152,9 @@ std::string render_figure(const std::string& yaml_path, const std::string& out_d
   // The whole file is checked before the first panel renders.
   for (size_t i = 0; i < panels.size(); ++i) {
     const YAML::Node p = panels[i];
-    r.keys(p, fmt::format("panels[{}]", i),
-           {"caption", "kind", "volume", "volume_is_map", "map", "tf", "strategy", "set", "camera", "look_at", "perspective",
-            "background", "clip", "step", "at", "window", "level", "roi"});
+    std::vector<std::string> allowed{"caption", "kind", "at", "window", "level", "roi"};
+    allowed.insert(allowed.end(), render_panel_keys().begin(), render_panel_keys().end());
+    r.keys(p, fmt::format("panels[{}]", i), allowed);
     auto kind = r.scalar<std::string>(p, "kind", "render", "render or mpr");
     if (kind != "render" && kind != "mpr") r.fail(p["kind"], "kind", fmt::format("expected render or mpr, found '{}'", kind));
     if (!p["volume"]) r.fail(p, fmt::format("panels[{}].volume", i), "missing: the intensity volume of the panel");

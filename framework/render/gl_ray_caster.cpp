@@ -158,13 +158,23 @@ struct GlRayCaster::State {
   std::vector<GLuint> textures;  // intensity, then the strategy's volumes
   RenderScene scene;
   TransferFunctionTable table;
+  // The intensity texture outlives a scene that renders the same voxels (an interactive
+  // viewer reloads the scene for every change of TF or parameter).
+  // The handle keeps the voxels alive, so their address cannot be reused by another volume.
+  GLuint intensity = 0;
+  Volume<float> intensity_volume;
 
   void release_scene() {
     if (program) glDeleteProgram(program);
-    glDeleteTextures(GLsizei(textures.size()), textures.data());
+    if (textures.size() > 1) glDeleteTextures(GLsizei(textures.size() - 1), textures.data() + 1);
     if (tf) glDeleteTextures(1, &tf);
     program = tf = 0;
     textures.clear();
+  }
+  void release_intensity() {
+    if (intensity) glDeleteTextures(1, &intensity);
+    intensity = 0;
+    intensity_volume = {};
   }
   GLint at(const char* name) const { return glGetUniformLocation(program, name); }
 };
@@ -178,6 +188,7 @@ GlRayCaster::~GlRayCaster() {
     return;  // the context goes with its objects
   }
   state_->release_scene();
+  state_->release_intensity();
   glDeleteVertexArrays(1, &state_->vao);
 }
 
@@ -206,7 +217,12 @@ void GlRayCaster::load(const RenderScene& scene) {
   if (*std::max_element(g.size.begin(), g.size.end()) > max_size)
     throw runtime_error("OpenGL", fmt::format("the volume ({}) exceeds the driver's 3-D texture size of {} voxels per axis; "
                                               "use --backend cpu", g.describe(), max_size));
-  s.textures.push_back(texture_3d(GL_R32F, GL_FLOAT, scene.intensity.data(), g, true));
+  if (s.intensity_volume.data() != scene.intensity.data() || s.intensity_volume.geometry().size != g.size) {
+    s.release_intensity();
+    s.intensity = texture_3d(GL_R32F, GL_FLOAT, scene.intensity.data(), g, true);
+    s.intensity_volume = scene.intensity;
+  }
+  s.textures.push_back(s.intensity);
   for (const auto& v : scene.strategy->volumes())
     s.textures.push_back(texture_3d(GL_R8, GL_UNSIGNED_BYTE, v.voxels.data(), g, v.linear));
   glCreateTextures(GL_TEXTURE_1D, 1, &s.tf);

@@ -12,10 +12,7 @@ namespace {
 
 // One slice: which volume axes run along the panel's columns and rows, and whether rows
 // count up (z up) or down.
-struct SlicePlane {
-  int column_axis, row_axis, normal_axis;
-  bool rows_up;
-};
+using SlicePlane = MprPlaneAxes;
 
 constexpr SlicePlane planes[3] = {{0, 1, 2, false}, {0, 2, 1, true}, {1, 2, 0, true}};
 
@@ -58,6 +55,7 @@ void draw_slice(Image& out, int x0, const Volume<float>& v, const MprOptions& o,
         if (o.map_style == MprOptions::MapStyle::Tint) c = blend(c, o.map_color, o.map_opacity * degree);
         else if (degree >= o.map_floor) c = blend(c, degree_color(degree), o.map_opacity);
       }
+      if (o.selection && (*o.selection)(idx[0], idx[1], idx[2])) c = blend(c, o.selection_color, o.selection_opacity);
       if (o.roi) {
         auto inside = [&](int col_pixel, int row_pixel) {
           return col_pixel >= 0 && col_pixel < w && row_pixel >= 0 && row_pixel < h &&
@@ -68,6 +66,27 @@ void draw_slice(Image& out, int x0, const Volume<float>& v, const MprOptions& o,
       }
       out.set(x0 + px, py, c);
     }
+}
+
+// Checks the options and returns the slice position with -1 replaced by the centre.
+std::array<int64_t, 3> checked_position(const Volume<float>& volume, const MprOptions& o) {
+  const Geometry& g = volume.geometry();
+  if (volume.empty()) throw usage_error("mpr", "the volume is empty");
+  if (o.map && o.map->geometry().size != g.size) throw usage_error("--map", "expected a map on the volume's grid");
+  if (o.selection && o.selection->geometry().size != g.size)
+    throw usage_error("selection", "expected a selection on the volume's grid");
+  if (!(o.window > 0)) throw usage_error("--window", "expected a window width > 0 HU");
+  std::array<int64_t, 3> at = o.at;
+  for (int a = 0; a < 3; ++a) {
+    if (at[a] < 0) at[a] = g.size[a] / 2;
+    if (at[a] >= g.size[a])
+      throw usage_error("--at", fmt::format("voxel {} is outside the volume ({})", at[a], g.describe()));
+  }
+  return at;
+}
+
+double pixel_size(const Geometry& g, const MprOptions& o) {
+  return o.pixel_mm > 0 ? o.pixel_mm : std::min({g.spacing[0], g.spacing[1], g.spacing[2]});
 }
 
 }  // namespace
@@ -83,18 +102,22 @@ double mpr_pixel_for_height(const Geometry& g, int height) {
   return mm / std::max(1, height);
 }
 
+MprPlaneAxes mpr_plane_axes(MprPlane plane) { return planes[int(plane)]; }
+
+Image render_mpr_plane(const Volume<float>& volume, const MprOptions& o, MprPlane plane) {
+  const std::array<int64_t, 3> at = checked_position(volume, o);
+  const Geometry& g = volume.geometry();
+  const double pixel_mm = pixel_size(g, o);
+  const SlicePlane& p = planes[int(plane)];
+  Image out(panel_pixels(g, p.column_axis, pixel_mm), panel_pixels(g, p.row_axis, pixel_mm));
+  draw_slice(out, 0, volume, o, at, p, pixel_mm);
+  return out;
+}
+
 Image render_mpr(const Volume<float>& volume, const MprOptions& o) {
   const Geometry& g = volume.geometry();
-  if (volume.empty()) throw usage_error("mpr", "the volume is empty");
-  if (o.map && o.map->geometry().size != g.size) throw usage_error("--map", "expected a map on the volume's grid");
-  if (!(o.window > 0)) throw usage_error("--window", "expected a window width > 0 HU");
-  std::array<int64_t, 3> at = o.at;
-  for (int a = 0; a < 3; ++a) {
-    if (at[a] < 0) at[a] = g.size[a] / 2;
-    if (at[a] >= g.size[a])
-      throw usage_error("--at", fmt::format("voxel {} is outside the volume ({})", at[a], g.describe()));
-  }
-  double pixel_mm = o.pixel_mm > 0 ? o.pixel_mm : std::min({g.spacing[0], g.spacing[1], g.spacing[2]});
+  const std::array<int64_t, 3> at = checked_position(volume, o);
+  const double pixel_mm = pixel_size(g, o);
   int width = 0, height = 0;
   for (const auto& p : planes) {
     width += panel_pixels(g, p.column_axis, pixel_mm);

@@ -26,12 +26,26 @@ struct MprOptions {
   Rgb map_color{0, 1, 0};                 // Tint
   float map_opacity = 0.9f;
   float map_floor = 0.02f;                // Degree: S_map below this is not drawn
+  std::optional<Volume<uint8_t>> selection;  // labels on the volume's grid, non-zero tinted
+  Rgb selection_color{1, 0, 0};
+  float selection_opacity = 0.6f;
   std::optional<std::array<int64_t, 6>> roi;  // x0,y0,z0,x1,y1,z1 voxel indices, inclusive
   Rgb roi_color{1, 0.8f, 0};
   int gap = 4;                            // pixels between panels
 };
 
 Image render_mpr(const Volume<float>& volume, const MprOptions& options);
+
+// One plane alone, for viewers that lay out and annotate the panes themselves. Panel
+// pixel (px, py) shows voxel index floor((p + 0.5) * pixel_mm / spacing) along the
+// column and row axes (rows counted from the bottom when rows_up).
+enum class MprPlane { Axial = 0, Coronal = 1, Sagittal = 2 };
+struct MprPlaneAxes {
+  int column_axis, row_axis, normal_axis;
+  bool rows_up;
+};
+MprPlaneAxes mpr_plane_axes(MprPlane plane);
+Image render_mpr_plane(const Volume<float>& volume, const MprOptions& options, MprPlane plane);
 
 // The overlay colour of a degree S_map in [0,1]: dark green at 0 to bright green at 1.
 Rgb degree_color(float s_map);
