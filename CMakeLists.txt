@@ -68,6 +68,7 @@ add_subdirectory(methods)
 add_subdirectory(phantoms)
 add_subdirectory(eval)
 add_subdirectory(reports)
+add_subdirectory(viewer)
 add_subdirectory(framework/cli)
 
 enable_testing()

@@ -1,0 +1,137 @@
+#include "viewer/script.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "framework/render/render_panel.h"
+#include "framework/util/error.h"
+
+namespace stenomap::viewer {
+namespace {
+
+const std::vector<std::string> kPanes{"3d", "axial", "coronal", "sagittal", "pcp"};
+const std::vector<std::string> kButtons{"left", "right", "middle"};
+
+std::string value_text(const YAML::Node& n) {
+  if (!n.IsSequence()) return n.as<std::string>();
+  std::string s;
+  for (const auto& e : n) s += (s.empty() ? "" : ",") + e.as<std::string>();
+  return s;
+}
+
+std::array<double, 2> pair_of(const render::FigureReader& r, const YAML::Node& n, const std::string& key) {
+  if (!n[key]) r.fail(n, key, "missing");
+  auto v = r.numbers(n, key, {}, 2);
+  return {v[0], v[1]};
+}
+
+}  // namespace
+
+std::string Script::where(const ScriptAction& a) const { return fmt::format("{}:{}", file, a.line); }
+
+Script load_script(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw usage_error(path, "no such script file");
+  render::FigureReader r(path);
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::ParserException& e) {
+    throw usage_error(fmt::format("{}:{}", path, e.mark.line + 1), "YAML syntax error: " + e.msg);
+  }
+  r.keys(root, "script", {"actions"});
+  const YAML::Node list = root["actions"];
+  if (!list || !list.IsSequence()) r.fail(root, "actions", "expected a list of actions");
+  Script s{path, {}};
+  const std::vector<std::string> kinds{"set", "drag", "click", "scroll", "brush", "roi", "crosshair",
+                                       "invert", "kmeans", "wait", "save_state", "screenshot"};
+  for (const auto& item : list) {
+    if (!item.IsMap() || item.size() != 1) r.fail(item, "actions", "expected one action per list item, e.g. `- wait: 5`");
+    const std::string name = item.begin()->first.as<std::string>();
+    const YAML::Node body = item.begin()->second;
+    auto it = std::find(kinds.begin(), kinds.end(), name);
+    if (it == kinds.end()) {
+      std::string hint = closest_name(name, kinds);
+      r.fail(item, name, hint.empty() ? "unknown action" : fmt::format("unknown action (did you mean '{}'?)", hint));
+    }
+    ScriptAction a;
+    a.kind = ScriptAction::Kind(it - kinds.begin());
+    a.line = item.Mark().line + 1;
+    auto pane = [&](const std::vector<std::string>& allowed) {
+      std::string p = r.scalar<std::string>(body, "pane", "", "a pane name");
+      if (std::find(allowed.begin(), allowed.end(), p) == allowed.end())
+        r.fail(body["pane"] ? body["pane"] : body, name + ".pane", fmt::format("expected one of: {}", fmt::join(allowed, ", ")));
+      return p;
+    };
+    auto fractions = [&](const std::string& key) {
+      auto v = pair_of(r, body, key);
+      if (v[0] < 0 || v[0] > 1 || v[1] < 0 || v[1] > 1) r.fail(body[key], name + "." + key, "expected pane fractions in [0,1]");
+      return v;
+    };
+    auto button = [&] {
+      std::string b = r.scalar<std::string>(body, "button", "left", "left, right or middle");
+      auto bt = std::find(kButtons.begin(), kButtons.end(), b);
+      if (bt == kButtons.end()) r.fail(body["button"], name + ".button", "expected left, right or middle");
+      return int(bt - kButtons.begin());
+    };
+    const std::vector<std::string> mpr{"axial", "coronal", "sagittal"};
+    using K = ScriptAction::Kind;
+    switch (a.kind) {
+      case K::Set:
+        if (!body.IsMap() || body.size() == 0) r.fail(body, "set", "expected a map of key: value");
+        for (const auto& kv : body) a.set.emplace_back(kv.first.as<std::string>(), value_text(kv.second));
+        break;
+      case K::Drag:
+        r.keys(body, "drag", {"pane", "from", "to", "button"});
+        a.pane = pane(kPanes), a.from = fractions("from"), a.to = fractions("to"), a.button = button();
+        break;
+      case K::Click:
+        r.keys(body, "click", {"pane", "at", "button"});
+        a.pane = pane(kPanes), a.from = fractions("at"), a.button = button();
+        break;
+      case K::Scroll:
+        r.keys(body, "scroll", {"pane", "at", "clicks"});
+        a.pane = pane(kPanes), a.from = fractions("at");
+        a.count = r.scalar<int>(body, "clicks", 1, "an integer");
+        break;
+      case K::Brush:
+        r.keys(body, "brush", {"axis", "from", "to"});
+        a.axis = r.scalar<std::string>(body, "axis", "", "a feature axis");
+        if (a.axis.empty()) r.fail(body, "brush.axis", "missing");
+        a.from[0] = r.scalar<double>(body, "from", 0, "a value in the feature's units");
+        a.to[0] = r.scalar<double>(body, "to", 0, "a value in the feature's units");
+        break;
+      case K::Roi:
+        r.keys(body, "roi", {"pane", "from", "to"});
+        a.pane = pane(mpr), a.from = pair_of(r, body, "from"), a.to = pair_of(r, body, "to");
+        break;
+      case K::Crosshair:
+        r.keys(body, "crosshair", {"pane", "at"});
+        a.pane = pane(mpr), a.from = pair_of(r, body, "at");
+        break;
+      case K::Invert:
+        a.axis = r.scalar<std::string>(item, "invert", "", "an axis name");
+        break;
+      case K::KMeans:
+        r.keys(body, "kmeans", {"k", "cluster"});
+        a.count = r.scalar<int>(body, "k", 4, "an integer");
+        if (a.count < 2 || a.count > 16) r.fail(body["k"], "kmeans.k", "expected k between 2 and 16");
+        a.cluster = r.scalar<int>(body, "cluster", 0, "a cluster rank");
+        break;
+      case K::Wait:
+        a.count = r.scalar<int>(item, "wait", 1, "a number of frames");
+        if (a.count < 0 || a.count > 100000) r.fail(body, "wait", "expected 0 to 100000 frames");
+        break;
+      case K::SaveState:
+      case K::Screenshot:
+        a.path = r.scalar<std::string>(item, name, "", "a path");
+        if (a.path.empty()) r.fail(body, name, "expected a file path");
+        break;
+    }
+    s.actions.push_back(a);
+  }
+  return s;
+}
+
+}  // namespace stenomap::viewer
