@@ -31,9 +31,9 @@ struct RunResult {
   std::string output;  // stdout and stderr together
 };
 
-// Runs `stenomap <args>` (args already shell-quoted) and captures its output.
-inline RunResult run_cli(const std::string& args) {
-  std::string cmd = std::string(STENOMAP_BIN) + " " + args + " 2>&1 < /dev/null";
+// Runs a shell command line and captures its output.
+inline RunResult run_command(const std::string& command) {
+  std::string cmd = command + " 2>&1 < /dev/null";
   RunResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -44,6 +44,9 @@ inline RunResult run_cli(const std::string& args) {
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+// Runs `stenomap <args>` (args already shell-quoted) and captures its output.
+inline RunResult run_cli(const std::string& args) { return run_command(std::string(STENOMAP_BIN) + " " + args); }
 
 inline void write_file(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;

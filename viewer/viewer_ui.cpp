@@ -102,7 +102,11 @@ void begin_pane(const char* name, const Rect& r, bool scroll) {
                            ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
   if (scroll) flags &= ~ImGuiWindowFlags_NoScrollbar;
   else flags |= ImGuiWindowFlags_NoScrollWithMouse;
+  // Image panes have no padding: ImGui clips a window's content to half its padding
+  // inside the border, which would cut the images' edges.
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, scroll ? ImGui::GetStyle().WindowPadding : ImVec2(0, 0));
   ImGui::Begin(name, nullptr, flags);
+  ImGui::PopStyleVar();
 }
 
 }  // namespace stenomap::viewer

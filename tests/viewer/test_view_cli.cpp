@@ -1,0 +1,131 @@
+// `stenomap view` in a real window under Xvfb: scripted input, screenshots against the
+// headless render of the saved state, state round trips, and the no-display error.
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include "framework/render/image.h"
+#include "tests/viewer/viewer_fixture.h"
+#include "viewer/view_state.h"
+
+using namespace stenomap;
+
+namespace {
+
+std::string with_xvfb() { return std::string(STENOMAP_SOURCE_DIR) + "/tests/viewer/with_xvfb.sh " + STENOMAP_BIN; }
+
+render::Image crop(const render::Image& image, int x, int y, int w, int h) {
+  REQUIRE(x + w <= image.width);
+  REQUIRE(y + h <= image.height);
+  render::Image out(w, h);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) std::memcpy(out.pixel(i, j), image.pixel(x + i, y + j), 3);
+  return out;
+}
+
+// The 3D pane of a screenshot, from the rectangle in its .json.
+render::Image view_pane(const std::string& png) {
+  auto panes = nlohmann::json::parse(test::read_file(png + ".json"))["panes"]["3d"];
+  return crop(render::read_png(png), panes[0], panes[1], panes[2], panes[3]);
+}
+
+// The one panel of `stenomap figure <state>` (no title: at x = 8, y = 0).
+render::Image figure_panel(const test::ViewerData& d, const std::string& state) {
+  auto r = test::run_cli("figure " + d.path(state) + " -o " + d.path("figures"));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  viewer::ViewState s = viewer::load_view_state(d.path(state));
+  std::string stem = state.substr(0, state.rfind('.'));
+  return crop(render::read_png(d.path("figures/" + stem + ".png")), 8, 0, s.panel.view.width, s.panel.view.height);
+}
+
+// The renderer's own tolerance between backends (test_ray_casters.cpp).
+void require_same_image(const render::Image& a, const render::Image& b) {
+  REQUIRE(a.width == b.width);
+  REQUIRE(a.height == b.height);
+  render::ImageDifference d = render::compare(a, b, 8);
+  INFO(d.describe());
+  CHECK(d.mean_abs <= 2.0 / 255);
+  CHECK(d.share_above <= 0.01);
+}
+
+size_t green_pixels(const render::Image& a) {
+  size_t n = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) n += a.pixel(x, y)[1] > 2 * a.pixel(x, y)[0] + 20;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("without a display, stenomap view fails with one line saying so") {
+  test::ViewerData d;
+  auto r = test::run_command("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(STENOMAP_BIN) + " view " + d.path("volume.mha"));
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.output, Catch::Contains("no display"));
+  CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+}
+
+TEST_CASE("a scripted session's screenshots equal the headless renders of its saved states, which round-trip") {
+  test::ViewerData d;
+  test::write_file(d.path("actions.yaml"), R"(actions:
+  - set: {delta: 0.3}
+  - drag: {pane: 3d, from: [0.5, 0.5], to: [0.6, 0.45]}
+  - roi: {pane: axial, from: [4, 6], to: [20, 24]}
+  - brush: {axis: z, from: 8, to: 20}
+  - save_state: a.yaml
+  - screenshot: a.png
+  - set: {strategy: multidim, highlight_color: [0, 1, 0]}
+  - save_state: b.yaml
+)");
+  const std::string common = " --tf " + d.path("lumen.json") + " --size 160x160";
+  auto r = test::run_command("cd " + d.dir.path.string() + " && " + with_xvfb() + " view volume.mha --map map.mha --features features.sft" +
+                             common + " --script actions.yaml --screenshot b.png");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+
+  // The input went through the panes' handlers.
+  viewer::ViewState a = viewer::load_view_state(d.path("a.yaml"));
+  bool delta = false;
+  for (const auto& [k, v] : a.panel.set) delta |= k == "delta" && v == "0.3";
+  CHECK(delta);
+  CHECK(a.panel.strategy == "stenosis");
+  CHECK(a.panel.view.camera.azimuth_deg == Approx(-8).margin(1e-9));   // 16 pixels right, 0.5 degree each
+  CHECK(a.panel.view.camera.elevation_deg == Approx(-4).margin(1e-9)); // 8 pixels up
+  REQUIRE(a.roi);
+  CHECK((*a.roi)[0] == 4);
+  CHECK((*a.roi)[3] == 20);
+  CHECK((*a.roi)[1] == 6);
+  CHECK((*a.roi)[4] == 24);
+  CHECK((*a.roi)[2] <= (*a.roi)[5]);
+  REQUIRE(a.brush.count("z"));
+  CHECK(a.brush["z"][0] == Approx(8).margin(0.3));
+  CHECK(a.brush["z"][1] == Approx(20).margin(0.3));
+  CHECK(a.selection == viewer::SelectionMode::Brush);
+
+  // The 3D pane is the headless render of the saved state.
+  require_same_image(view_pane(d.path("a.png")), figure_panel(d, "a.yaml"));
+  render::Image b_pane = view_pane(d.path("b.png"));
+  require_same_image(b_pane, figure_panel(d, "b.yaml"));
+  CHECK(green_pixels(b_pane) > 50);  // the brushed voxels in the highlight colour
+
+  // Reopened, the state shows the same view and saves the same file.
+  test::write_file(d.path("save.yaml"), "actions:\n  - save_state: c.yaml\n");
+  r = test::run_command("cd " + d.dir.path.string() + " && " + with_xvfb() + " view --state b.yaml --script save.yaml --screenshot c.png");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  require_same_image(view_pane(d.path("c.png")), b_pane);
+  std::string b_text = test::read_file(d.path("b.yaml")), c_text = test::read_file(d.path("c.yaml"));
+  const std::string c_sel = "c.selection.mha", b_sel = "b.selection.mha";
+  c_text.replace(c_text.find(c_sel), c_sel.size(), b_sel);
+  CHECK(c_text == b_text);
+}
+
+TEST_CASE("script errors stop the viewer with the script's file and line") {
+  test::ViewerData d;
+  test::write_file(d.path("bad.yaml"), "actions:\n  - wait: 1\n  - brush: {axis: nope, from: 0, to: 1}\n");
+  auto r = test::run_command("cd " + d.dir.path.string() + " && " + with_xvfb() +
+                             " view volume.mha --features features.sft --size 96x96 --script bad.yaml");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.output, Catch::Contains("bad.yaml:3") && Catch::Contains("no axis 'nope'"));
+}
