@@ -9,6 +9,7 @@ packages=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   nlohmann-json3-dev libfmt-dev libyaml-cpp-dev libcli11-dev libtbb-dev catch2
   libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libepoxy-dev
+  libglfw3-dev libimgui-dev xvfb  # `stenomap view` (GLFW window, Dear ImGui) and its tests under Xvfb
   zlib1g-dev libgdcm-tools
   libboost-dev  # Boost.Math (Student-t quantiles of the Welch test, methods/texture)
   python3 python3-numpy python3-scipy python3-skimage

@@ -80,6 +80,8 @@ void draw_pane(ViewerUi& ui, int index) {
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
       ui.roi_anchor = voxel;
       ui.roi_edge = 4;  // a new face
+      ui.roi_depth.reset();
+      if (roi) ui.roi_depth = std::array<int64_t, 2>{(*roi)[normal], (*roi)[normal + 3]};
     } else if (roi) {
       float x0 = pane.column_edge(g, double((*roi)[col])), x1 = pane.column_edge(g, double((*roi)[col + 3] + 1));
       float y0 = pane.row_edge(g, double((*roi)[row])), y1 = pane.row_edge(g, double((*roi)[row + 3] + 1));
@@ -95,10 +97,11 @@ void draw_pane(ViewerUi& ui, int index) {
   if (ImGui::IsItemActive() && ui.roi_pane == index) {
     if (ui.roi_edge == 4) {
       std::array<int64_t, 6> box;
-      if (roi) box = *roi;
       box[col] = ui.roi_anchor[0], box[col + 3] = voxel[0];
       box[row] = ui.roi_anchor[1], box[row + 3] = voxel[1];
-      if (!roi) {
+      if (ui.roi_depth) {
+        box[normal] = (*ui.roi_depth)[0], box[normal + 3] = (*ui.roi_depth)[1];
+      } else {  // a new cube: as deep as the face is wide, centred on the slice
         int64_t half = std::max(std::abs(voxel[0] - ui.roi_anchor[0]), std::abs(voxel[1] - ui.roi_anchor[1])) / 2;
         box[normal] = at[normal] - half, box[normal + 3] = at[normal] + half;
       }

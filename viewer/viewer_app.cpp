@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include <cfloat>
+#include <cmath>
 #include <cstring>
 #include <chrono>
 #include <cstdlib>
@@ -89,7 +90,13 @@ class ScriptPlayer {
  public:
   explicit ScriptPlayer(const Script& script) : script_(script) {}
 
-  MouseFrame mouse() const { return frames_.empty() ? MouseFrame{} : frames_.front(); }
+  // Positions are whole pixels, as a real pointer's (ImGui floors what it is given).
+  MouseFrame mouse() const {
+    if (frames_.empty()) return MouseFrame{};
+    MouseFrame m = frames_.front();
+    if (m.pos.x > -FLT_MAX) m.pos = ImVec2(std::round(m.pos.x), std::round(m.pos.y));
+    return m;
+  }
   bool done() const { return next_ >= script_.actions.size() && frames_.empty() && wait_ == 0; }
 
   // Called once a frame has been drawn; `settled` says the 3D pane shows the final image.
@@ -275,7 +282,8 @@ void write_screenshot(GLFWwindow* window, const ViewerUi& ui, const std::string&
   nlohmann::json panes{{"controls", rect_json(l.controls)}, {"3d", rect_json(l.view3d)}, {"axial", rect_json(l.mpr[0])},
                        {"coronal", rect_json(l.mpr[1])},    {"sagittal", rect_json(l.mpr[2])}, {"pcp", rect_json(l.pcp)}};
   write_result_json(path + ".json", {{"image", path}, {"window", {l.width, l.height}}, {"panes", panes},
-                                     {"renderer", ui.worker.describe()}},
+                                     {"renderer", ui.worker.describe()},
+                                     {"frames", {{"preview", ui.preview_frames}, {"full", ui.full_frames}}}},
                     {{"state", view_state_yaml(ui.session.state())}});
 }
 
@@ -314,6 +322,7 @@ int run_viewer(ViewerSession& session, const ViewerOptions& options) {
     if (auto frame = worker.take()) {
       const bool preview = frame->image.width != layout.view3d.w || frame->image.height != layout.view3d.h;
       ui.view3d.upload(frame->image, preview);
+      ++(preview ? ui.preview_frames : ui.full_frames);
       ui.shown_key = frame->key;
       ui.last_frame_seconds = frame->seconds;
     }

@@ -262,7 +262,8 @@ void ViewerSession::clear_selection() {
 std::array<float, 3> ViewerSession::highlight() const {
   for (const auto& spec : strategy_info().params)
     if (spec.name == "highlight_color") {
-      const auto& c = parameters().get_floats("highlight_color");
+      const ParamSet values = parameters();
+      const auto& c = values.get_floats("highlight_color");
       return {float(c[0]), float(c[1]), float(c[2])};
     }
   return {1, 0, 0};

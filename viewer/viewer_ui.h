@@ -5,6 +5,7 @@
 #include <imgui.h>
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,7 @@ struct ViewerUi {
   Texture view3d;
   std::string shown_key, requested_key;
   double last_frame_seconds = 0;
+  size_t preview_frames = 0, full_frames = 0;  // shown so far
   bool dragging_3d = false, hover_mpr = false;
 
   // MPR panes
@@ -84,6 +86,7 @@ struct ViewerUi {
   int roi_edge = -1;            // during an edge drag: 0..3 (column lo, column hi, row lo, row hi)
   int roi_pane = -1;
   std::array<int64_t, 2> roi_anchor{0, 0};
+  std::optional<std::array<int64_t, 2>> roi_depth;  // the cube's extent along the pane's normal when a drag began
 
   // parallel coordinates
   Texture pcp;

@@ -23,12 +23,7 @@ struct Frame {
   double y_of_fraction(double t) const { return kTop + (1.0 - t) * (height - kTop - kBottom); }
 };
 
-// Position of a value on an axis as a fraction of its height, 0 at the bottom.
-double fraction(const PcpAxis& a, double v) {
-  double t = a.hi > a.lo ? (v - a.lo) / (a.hi - a.lo) : 0.5;
-  t = std::clamp(t, 0.0, 1.0);
-  return a.inverted ? 1.0 - t : t;
-}
+double fraction(const PcpAxis& a, double v) { return pcp_position(a, v); }
 
 cv::Scalar bgr(const std::array<float, 3>& rgb) { return cv::Scalar(rgb[2] * 255, rgb[1] * 255, rgb[0] * 255); }
 
@@ -79,6 +74,31 @@ std::string label(double v) { return fmt::format("{:.4g}", v); }
 
 }  // namespace
 
+double PcpFrame::t(double y_px) const {
+  return bottom > top ? std::clamp((bottom - y_px) / (bottom - top), 0.0, 1.0) : 0.5;
+}
+
+PcpFrame pcp_frame(const PcpLayout& layout, size_t axes) {
+  PcpFrame f;
+  for (size_t a = 0; a < axes; ++a)
+    f.axis_x.push_back(axes < 2 ? layout.width / 2.0 : kLeft + double(a) * (layout.width - kLeft - kRight) / double(axes - 1));
+  f.top = kTop;
+  f.bottom = layout.height - kBottom;
+  return f;
+}
+
+double pcp_position(const PcpAxis& a, double v) {
+  double t = a.hi > a.lo ? (v - a.lo) / (a.hi - a.lo) : 0.5;
+  t = std::clamp(t, 0.0, 1.0);
+  return a.inverted ? 1.0 - t : t;
+}
+
+double pcp_value(const PcpAxis& a, double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  if (a.inverted) t = 1.0 - t;
+  return a.lo + t * (a.hi - a.lo);
+}
+
 std::vector<PcpAxis> pcp_axes(const FeatureTable& t, const PcpLayout& layout) {
   std::vector<PcpAxis> axes;
   for (const auto& name : layout.axes) {
@@ -107,9 +127,7 @@ cv::Mat draw_parallel_coordinates(const FeatureTable& t, const PcpLayout& layout
   std::vector<PcpAxis> axes = pcp_axes(t, layout);
   if (axes.size() < 2) throw usage_error("axes", "the plot needs at least two axes");
   if (selected.size() != t.rows()) throw usage_error("selection", "one flag per table row expected");
-  Frame f{layout.width, layout.height, layout.bins, {}};
-  for (size_t a = 0; a < axes.size(); ++a)
-    f.x.push_back(kLeft + double(a) * (layout.width - kLeft - kRight) / double(axes.size() - 1));
+  Frame f{layout.width, layout.height, layout.bins, pcp_frame(layout, axes.size()).axis_x};
   cv::Mat img(layout.height, layout.width, CV_8UC3, cv::Scalar(255, 255, 255));
   draw_layer(img, f, t, axes, selected, 0, {0.12f, 0.24f, 0.55f});
   draw_layer(img, f, t, axes, selected, 1, highlight_rgb);
@@ -124,7 +142,11 @@ cv::Mat draw_parallel_coordinates(const FeatureTable& t, const PcpLayout& layout
       cv::Size sz = cv::getTextSize(s, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &base);
       cv::putText(img, s, {x - sz.width / 2, y}, cv::FONT_HERSHEY_SIMPLEX, scale, black, 1, cv::LINE_AA);
     };
-    centred(ax.name + (ax.inverted ? " (inv)" : ""), layout.height - kBottom + 40, 0.5);
+    // names shrink to fit between their neighbours when the plot is narrow
+    const std::string name = ax.name + (ax.inverted ? " (inv)" : "");
+    const double room = axes.size() > 1 ? (f.x[1] - f.x[0]) - 6 : layout.width;
+    const int name_width = cv::getTextSize(name, cv::FONT_HERSHEY_SIMPLEX, 0.5, 1, nullptr).width;
+    centred(name, layout.height - kBottom + 40, std::clamp(0.5 * room / std::max(1, name_width), 0.3, 0.5));
     centred(label(bottom), layout.height - kBottom + 18, 0.4);
     centred(label(top), kTop - 10, 0.4);
     if (auto it = brush.find(ax.name); it != brush.end()) {

@@ -28,6 +28,19 @@ struct PcpAxis {
 // Axes in the layout's order, with the configured range or the data's min and max.
 std::vector<PcpAxis> pcp_axes(const FeatureTable& t, const PcpLayout& layout);
 
+// Where the plot puts its axes, in image pixels: axis a at x = axis_x[a]; a value at
+// position t on its axis (0 = bottom, 1 = top) at y(t). Viewers map the mouse with it.
+struct PcpFrame {
+  std::vector<double> axis_x;
+  double top = 0, bottom = 0;  // y of t = 1 and of t = 0
+  double y(double t) const { return top + (1.0 - t) * (bottom - top); }
+  double t(double y) const;    // the inverse, clamped to [0,1]
+};
+PcpFrame pcp_frame(const PcpLayout& layout, size_t axes);
+// The position t of a value on its axis (inversion applied, clamped), and its inverse.
+double pcp_position(const PcpAxis& a, double value);
+double pcp_value(const PcpAxis& a, double t);
+
 // An 8-bit BGR image (OpenCV order). `brush` ranges, when given, are outlined on their axes.
 cv::Mat draw_parallel_coordinates(const FeatureTable& t, const PcpLayout& layout, const RowSelection& selected,
                                   const std::array<float, 3>& highlight_rgb,

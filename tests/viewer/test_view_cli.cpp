@@ -97,11 +97,18 @@ TEST_CASE("a scripted session's screenshots equal the headless renders of its sa
   CHECK((*a.roi)[3] == 20);
   CHECK((*a.roi)[1] == 6);
   CHECK((*a.roi)[4] == 24);
-  CHECK((*a.roi)[2] <= (*a.roi)[5]);
+  CHECK((*a.roi)[2] == 16 - 9);  // a new cube is as deep as its face is wide (18), about the slice z = 16
+  CHECK((*a.roi)[5] == 16 + 9);
   REQUIRE(a.brush.count("z"));
-  CHECK(a.brush["z"][0] == Approx(8).margin(0.3));
-  CHECK(a.brush["z"][1] == Approx(20).margin(0.3));
+  // within half a pixel of the 130-pixel axis over z in [0, 31] (the pointer is in whole pixels)
+  CHECK(a.brush["z"][0] == Approx(8).margin(0.5 * 31 / 130));
+  CHECK(a.brush["z"][1] == Approx(20).margin(0.5 * 31 / 130));
   CHECK(a.selection == viewer::SelectionMode::Brush);
+
+  // While the 3D view was dragged it showed previews at 1/4 of the resolution.
+  auto frames = nlohmann::json::parse(test::read_file(d.path("b.png.json")))["frames"];
+  CHECK(frames["preview"].get<int>() >= 1);
+  CHECK(frames["full"].get<int>() >= 2);
 
   // The 3D pane is the headless render of the saved state.
   require_same_image(view_pane(d.path("a.png")), figure_panel(d, "a.yaml"));
@@ -119,6 +126,29 @@ TEST_CASE("a scripted session's screenshots equal the headless renders of its sa
   const std::string c_sel = "c.selection.mha", b_sel = "b.selection.mha";
   c_text.replace(c_text.find(c_sel), c_sel.size(), b_sel);
   CHECK(c_text == b_text);
+}
+
+TEST_CASE("parallel-coordinates axes move and invert with the mouse, and k-means runs from the pane's controls") {
+  test::ViewerData d;
+  // The pane is 386 pixels wide (160 + 6 + 220); three axes at x = 70, 193 and 316, their
+  // labels 40 pixels above the bottom of the 250-pixel pane.
+  test::write_file(d.path("axes.yaml"), R"(actions:
+  - drag: {pane: pcp, from: [0.18135, 0.84], to: [0.81865, 0.84]}
+  - invert: map
+  - kmeans: {k: 3, cluster: 1}
+  - save_state: s.yaml
+)");
+  auto r = test::run_command("cd " + d.dir.path.string() + " && " + with_xvfb() +
+                             " view volume.mha --features features.sft --size 160x160 --script axes.yaml");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  viewer::ViewState s = viewer::load_view_state(d.path("s.yaml"));
+  CHECK(s.axes == std::vector<std::string>{"z", "map", "intensity"});
+  CHECK(s.inverted == std::vector<std::string>{"map"});
+  CHECK(s.selection == viewer::SelectionMode::KMeans);
+  CHECK(s.k == 3);
+  CHECK(s.cluster == 1);
+  CHECK(s.panel.strategy == "multidim");  // the default with a feature table and no map
 }
 
 TEST_CASE("script errors stop the viewer with the script's file and line") {
