@@ -20,7 +20,8 @@
 //     - save_state: out/state.yaml                    # the Save-state button
 //     - screenshot: out/shot.png                      # the whole window, once the 3D pane is final
 //
-// Panes: 3d, axial, coronal, sagittal, pcp. Buttons: left, right, middle.
+// Panes: 3d, axial, coronal, sagittal, pcp. Buttons: left, right, middle. Every action
+// but `wait` starts once the 3D pane shows the full-resolution image of the state so far.
 #include <array>
 #include <string>
 #include <utility>

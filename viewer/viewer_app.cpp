@@ -106,7 +106,9 @@ class ScriptPlayer {
     if (!frames_.empty() || wait_ > 0 || next_ >= script_.actions.size()) return;
     const ScriptAction& a = script_.actions[next_];
     using K = ScriptAction::Kind;
-    if (a.kind == K::Screenshot && !settled) return;  // try again next frame
+    // Each action starts from the final image of the state before it, as a user who
+    // waits for the view would; so a drag shows previews however slow the full frame.
+    if (a.kind != K::Wait && !settled) return;  // try again next frame
     ++next_;
     try {
       run(ui, a, screenshot);
@@ -283,7 +285,9 @@ void write_screenshot(GLFWwindow* window, const ViewerUi& ui, const std::string&
                        {"coronal", rect_json(l.mpr[1])},    {"sagittal", rect_json(l.mpr[2])}, {"pcp", rect_json(l.pcp)}};
   write_result_json(path + ".json", {{"image", path}, {"window", {l.width, l.height}}, {"panes", panes},
                                      {"renderer", ui.worker.describe()},
-                                     {"frames", {{"preview", ui.preview_frames}, {"full", ui.full_frames}}}},
+                                     {"frames", {{"preview", ui.preview_frames}, {"full", ui.full_frames},
+                                                 {"last_preview_ms", 1000 * ui.preview_seconds},
+                                                 {"last_full_ms", 1000 * ui.full_seconds}}}},
                     {{"state", view_state_yaml(ui.session.state())}});
 }
 
@@ -323,6 +327,7 @@ int run_viewer(ViewerSession& session, const ViewerOptions& options) {
       const bool preview = frame->image.width != layout.view3d.w || frame->image.height != layout.view3d.h;
       ui.view3d.upload(frame->image, preview);
       ++(preview ? ui.preview_frames : ui.full_frames);
+      (preview ? ui.preview_seconds : ui.full_seconds) = frame->seconds;
       ui.shown_key = frame->key;
       ui.last_frame_seconds = frame->seconds;
     }

@@ -79,6 +79,7 @@ struct ViewerUi {
   std::string shown_key, requested_key;
   double last_frame_seconds = 0;
   size_t preview_frames = 0, full_frames = 0;  // shown so far
+  double preview_seconds = 0, full_seconds = 0;  // render time of the last of each
   bool dragging_3d = false, hover_mpr = false;
 
   // MPR panes
