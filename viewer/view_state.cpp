@@ -107,7 +107,8 @@ std::string view_state_yaml(const ViewState& s) {
   out << YAML::Key << "view" << YAML::Value << YAML::BeginMap;
   if (!s.features.empty()) out << YAML::Key << "features" << YAML::Value << s.features;
   out << YAML::Key << "crosshair" << YAML::Value << YAML::Flow << std::vector<int64_t>(s.crosshair.begin(), s.crosshair.end());
-  out << YAML::Key << "window" << YAML::Value << s.window << YAML::Key << "level" << YAML::Value << s.level;
+  out << YAML::Key << "window" << YAML::Value << render::shortest_text(s.window) << YAML::Key << "level" << YAML::Value
+      << render::shortest_text(s.level);
   if (s.roi) out << YAML::Key << "roi" << YAML::Value << YAML::Flow << std::vector<int64_t>(s.roi->begin(), s.roi->end());
   out << YAML::Key << "clip_to_roi" << YAML::Value << s.clip_to_roi;
   out << YAML::Key << "follow_crosshair" << YAML::Value << s.follow_crosshair;
@@ -116,7 +117,7 @@ std::string view_state_yaml(const ViewState& s) {
   if (!s.brush.empty()) {
     out << YAML::Key << "brush" << YAML::Value << YAML::BeginMap;
     for (const auto& [axis, range] : s.brush)
-      out << YAML::Key << axis << YAML::Value << YAML::Flow << std::vector<double>{range[0], range[1]};
+      out << YAML::Key << axis << YAML::Value << YAML::Flow << render::shortest_texts({range[0], range[1]});
     out << YAML::EndMap;
   }
   out << YAML::Key << "selection" << YAML::Value << to_string(s.selection);

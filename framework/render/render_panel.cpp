@@ -134,34 +134,58 @@ RenderPanel read_render_panel(const FigureReader& r, const YAML::Node& p, const 
   return panel;
 }
 
+std::string shortest_text(double v) { return fmt::format("{}", v); }
+std::string shortest_text(float v) { return fmt::format("{}", v); }
+std::vector<std::string> shortest_texts(const std::vector<double>& v) {
+  std::vector<std::string> out;
+  for (double x : v) out.push_back(shortest_text(x));
+  return out;
+}
+
 void emit_render_panel(YAML::Emitter& out, const RenderPanel& panel) {
   const ViewSettings& v = panel.view;
+  auto list = [&](std::vector<std::string> items) { out << YAML::Flow << items; };
   out << YAML::Key << "volume" << YAML::Value << panel.volume;
   if (panel.volume_is_map) out << YAML::Key << "volume_is_map" << YAML::Value << true;
   if (!panel.map.empty()) out << YAML::Key << "map" << YAML::Value << panel.map;
   if (!panel.selection.empty()) out << YAML::Key << "selection" << YAML::Value << panel.selection;
   out << YAML::Key << "tf" << YAML::Value << YAML::BeginMap << YAML::Key << "name" << YAML::Value << panel.tf.name;
   out << YAML::Key << "colors" << YAML::Value << YAML::BeginSeq;
-  for (const auto& c : panel.tf.colors)
-    out << YAML::Flow << std::vector<double>{c.x, double(c.r), double(c.g), double(c.b)};
+  for (const auto& c : panel.tf.colors) list({shortest_text(c.x), shortest_text(c.r), shortest_text(c.g), shortest_text(c.b)});
   out << YAML::EndSeq << YAML::Key << "opacity" << YAML::Value << YAML::BeginSeq;
-  for (const auto& o : panel.tf.opacity) out << YAML::Flow << std::vector<double>{o.x, double(o.alpha)};
+  for (const auto& o : panel.tf.opacity) list({shortest_text(o.x), shortest_text(o.alpha)});
   out << YAML::EndSeq << YAML::EndMap;
   out << YAML::Key << "strategy" << YAML::Value << panel.strategy;
   out << YAML::Key << "set" << YAML::Value << YAML::BeginMap;
-  for (const auto& [k, val] : panel.set) out << YAML::Key << k << YAML::Value << val;
+  for (const auto& [k, val] : panel.set) {
+    out << YAML::Key << k << YAML::Value;
+    if (val.size() >= 2 && val.front() == '[' && val.back() == ']') {  // a list parameter, "[0, 0, 1]"
+      std::vector<std::string> items;
+      std::string item;
+      for (char ch : val.substr(1, val.size() - 2)) {
+        if (ch == ',') items.push_back(item), item.clear();
+        else if (ch != ' ') item += ch;
+      }
+      items.push_back(item);
+      list(items);
+    } else {
+      out << val;
+    }
+  }
   out << YAML::EndMap;
-  out << YAML::Key << "camera" << YAML::Value << YAML::Flow
-      << std::vector<double>{v.camera.azimuth_deg, v.camera.elevation_deg, v.camera.zoom};
-  if (v.camera.look_at)
-    out << YAML::Key << "look_at" << YAML::Value << YAML::Flow
-        << std::vector<double>(v.camera.look_at->begin(), v.camera.look_at->end());
+  out << YAML::Key << "camera" << YAML::Value;
+  list(shortest_texts({v.camera.azimuth_deg, v.camera.elevation_deg, v.camera.zoom}));
+  if (v.camera.look_at) {
+    out << YAML::Key << "look_at" << YAML::Value;
+    list(shortest_texts(std::vector<double>(v.camera.look_at->begin(), v.camera.look_at->end())));
+  }
   out << YAML::Key << "perspective" << YAML::Value << v.camera.perspective;
-  out << YAML::Key << "background" << YAML::Value << YAML::Flow
-      << std::vector<double>{v.background.r, v.background.g, v.background.b};
-  out << YAML::Key << "clip" << YAML::Value << YAML::Flow
-      << std::vector<double>{v.clip.lo[0], v.clip.lo[1], v.clip.lo[2], v.clip.hi[0], v.clip.hi[1], v.clip.hi[2]};
-  out << YAML::Key << "step" << YAML::Value << double(v.step_voxels);
+  out << YAML::Key << "background" << YAML::Value;
+  list({shortest_text(v.background.r), shortest_text(v.background.g), shortest_text(v.background.b)});
+  out << YAML::Key << "clip" << YAML::Value;
+  list({shortest_text(v.clip.lo[0]), shortest_text(v.clip.lo[1]), shortest_text(v.clip.lo[2]), shortest_text(v.clip.hi[0]),
+        shortest_text(v.clip.hi[1]), shortest_text(v.clip.hi[2])});
+  out << YAML::Key << "step" << YAML::Value << shortest_text(v.step_voxels);
   out << YAML::Key << "shading" << YAML::Value << v.shading.enabled;
 }
 

@@ -72,6 +72,11 @@ const std::vector<std::string>& render_panel_keys();
 RenderPanel read_render_panel(const FigureReader& r, const YAML::Node& p, const std::string& yaml_dir,
                               const std::string& data_dir, std::array<int, 2> size);
 
+// The shortest decimal text that reads back as the same value (for YAML writers).
+std::string shortest_text(double v);
+std::string shortest_text(float v);
+std::vector<std::string> shortest_texts(const std::vector<double>& v);
+
 // Writes the panel's keys into the map being emitted (the TF inline, every view setting
 // explicit), so that read_render_panel gives back the same panel.
 void emit_render_panel(YAML::Emitter& out, const RenderPanel& panel);
