@@ -32,14 +32,8 @@ std::array<double, 2> pair_of(const render::FigureReader& r, const YAML::Node& n
 std::string Script::where(const ScriptAction& a) const { return fmt::format("{}:{}", file, a.line); }
 
 Script load_script(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw usage_error(path, "no such script file");
   render::FigureReader r(path);
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::ParserException& e) {
-    throw usage_error(fmt::format("{}:{}", path, e.mark.line + 1), "YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = r.load("script");
   r.keys(root, "script", {"actions"});
   const YAML::Node list = root["actions"];
   if (!list || !list.IsSequence()) r.fail(root, "actions", "expected a list of actions");

@@ -23,14 +23,8 @@ const char* to_string(SelectionMode m) { return kModes[size_t(m)].c_str(); }
 
 ViewState load_view_state(const std::string& path) {
   namespace fs = std::filesystem;
-  if (!fs::is_regular_file(path)) throw usage_error(path, "no such state file");
   render::FigureReader r(path);
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::ParserException& e) {
-    throw usage_error(fmt::format("{}:{}", path, e.mark.line + 1), "YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = r.load("state");
   r.keys(root, "state", {"title", "panel_size", "backend", "panels", "view"});
   ViewState s;
   auto size = r.numbers(root, "panel_size", {512, 512}, 2);

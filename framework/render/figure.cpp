@@ -121,13 +121,7 @@ Image compose_panels(const std::vector<Image>& panels, const std::vector<std::st
 
 std::string render_figure(const std::string& yaml_path, const std::string& out_dir, const FigureRun& run) {
   FigureReader r(yaml_path);
-  if (!fs::is_regular_file(yaml_path)) throw usage_error(yaml_path, "no such figure file");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml_path);
-  } catch (const YAML::ParserException& e) {
-    throw usage_error(fmt::format("{}:{}", yaml_path, e.mark.line + 1), "YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = r.load("figure");
   // `view` holds what `stenomap view` saves besides its 3D panel; a figure ignores it.
   r.keys(root, "figure", {"title", "panel_size", "backend", "panels", "view"});
   auto size = r.numbers(root, "panel_size", {320, 320}, 2);

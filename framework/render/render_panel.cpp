@@ -58,6 +58,15 @@ TransferFunction1D inline_tf(const FigureReader& r, const YAML::Node& n) {
 
 }  // namespace
 
+YAML::Node FigureReader::load(const std::string& what) const {
+  if (!fs::is_regular_file(file_)) throw usage_error(file_, fmt::format("no such {} file", what));
+  try {
+    return YAML::LoadFile(file_);
+  } catch (const YAML::ParserException& e) {
+    throw usage_error(fmt::format("{}:{}", file_, e.mark.line + 1), "YAML syntax error: " + e.msg);
+  }
+}
+
 void FigureReader::fail(const YAML::Node& at, const std::string& key, const std::string& why) const {
   const YAML::Mark m = at.Mark();
   throw usage_error(fmt::format("{}:{}: {}", file_, m.line + 1, key), why);

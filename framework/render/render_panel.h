@@ -34,6 +34,9 @@ class FigureReader {
  public:
   explicit FigureReader(std::string file) : file_(std::move(file)) {}
 
+  // Parses the file; "no such <what> file" or "file:line: YAML syntax error: ...".
+  YAML::Node load(const std::string& what) const;
+
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& why) const;
   void keys(const YAML::Node& n, const std::string& where, const std::vector<std::string>& allowed) const;
   template <class T>
