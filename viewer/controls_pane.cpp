@@ -88,7 +88,9 @@ void strategy_section(ViewerUi& ui) {
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", s.strategy_info().doc.c_str());
   const ParamSet values = s.parameters();
+  ImGui::PushID("parameters");  // a parameter named like a fixed control keeps its own id
   for (const auto& spec : s.strategy_info().params) parameter_widget(ui, spec, values);
+  ImGui::PopID();
 }
 
 void rendering_section(ViewerUi& ui) {
@@ -102,6 +104,7 @@ void rendering_section(ViewerUi& ui) {
   float bg[3] = {v.background.r, v.background.g, v.background.b};
   if (ImGui::ColorEdit3("background", bg)) v.background = {bg[0], bg[1], bg[2]};
   if (ImGui::Button("reset camera")) {
+    ui.session.set_follow_crosshair(false);  // the orbit centre is the volume's again
     v.camera.azimuth_deg = v.camera.elevation_deg = 0;
     v.camera.zoom = 1;
     v.camera.look_at.reset();

@@ -108,10 +108,11 @@ void draw_pane(ViewerUi& ui, int index) {
       if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0 || ImGui::IsItemActivated()) s.set_roi(box);
     } else if (ui.roi_edge >= 0 && roi) {
       std::array<int64_t, 6> box = *roi;
-      if (ui.roi_edge == 0) box[col] = voxel[0];
-      if (ui.roi_edge == 1) box[col + 3] = voxel[0];
-      if (ui.roi_edge == 2) box[row] = voxel[1];
-      if (ui.roi_edge == 3) box[row + 3] = voxel[1];
+      // an edge stops at the opposite one, so the cube never turns inside out
+      if (ui.roi_edge == 0) box[col] = std::min(voxel[0], box[col + 3]);
+      if (ui.roi_edge == 1) box[col + 3] = std::max(voxel[0], box[col]);
+      if (ui.roi_edge == 2) box[row] = std::min(voxel[1], box[row + 3]);
+      if (ui.roi_edge == 3) box[row + 3] = std::max(voxel[1], box[row]);
       if (box != *roi) s.set_roi(box);
     } else if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
       auto next = at;

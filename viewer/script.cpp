@@ -38,8 +38,8 @@ Script load_script(const std::string& path) {
   const YAML::Node list = root["actions"];
   if (!list || !list.IsSequence()) r.fail(root, "actions", "expected a list of actions");
   Script s{path, {}};
-  const std::vector<std::string> kinds{"set", "drag", "click", "scroll", "brush", "roi", "crosshair",
-                                       "invert", "kmeans", "wait", "save_state", "screenshot"};
+  const std::vector<std::string> kinds{"set",    "drag",     "click",  "scroll", "brush",      "roi",       "crosshair",
+                                       "invert", "tf_point", "kmeans", "wait",   "save_state", "screenshot"};
   for (const auto& item : list) {
     if (!item.IsMap() || item.size() != 1) r.fail(item, "actions", "expected one action per list item, e.g. `- wait: 5`");
     const std::string name = item.begin()->first.as<std::string>();
@@ -107,6 +107,14 @@ Script load_script(const std::string& path) {
       case K::Invert:
         a.axis = r.scalar<std::string>(item, "invert", "", "an axis name");
         break;
+      case K::TfPoint: {
+        r.keys(body, "tf_point", {"index", "to"});
+        a.count = r.scalar<int>(body, "index", -1, "a control-point index");
+        if (a.count < 0) r.fail(body, "tf_point.index", "expected the index of an opacity point (0 = leftmost)");
+        a.to = pair_of(r, body, "to");
+        if (a.to[1] < 0 || a.to[1] > 1) r.fail(body["to"], "tf_point.to", "expected [x, alpha] with alpha in [0,1]");
+        break;
+      }
       case K::KMeans:
         r.keys(body, "kmeans", {"k", "cluster"});
         a.count = r.scalar<int>(body, "k", 4, "an integer");

@@ -5,7 +5,7 @@
 //   actions:
 //     - set: {delta: 0.3}          # a strategy parameter, or a view key: strategy, step,
 //                                  # shading, perspective, camera [az, el, zoom], window,
-//                                  # level, clip_to_roi, follow_crosshair
+//                                  # level, clip_to_roi, follow_crosshair, tf (a preset to load)
 //     - drag: {pane: 3d, from: [0.5, 0.5], to: [0.7, 0.5], button: left}  # pane fractions
 //     - click: {pane: axial, at: [0.5, 0.5], button: left}
 //     - scroll: {pane: 3d, at: [0.5, 0.5], clicks: 2}
@@ -15,6 +15,8 @@
 //                                                     # voxel indices along its column and row axes
 //     - crosshair: {pane: coronal, at: [20, 30]}      # a left click in an MPR pane, voxel indices
 //     - invert: radius                                # a right click on that axis
+//     - tf_point: {index: 1, to: [260, 0.6]}          # a left drag of opacity point 1 of the TF
+//                                                     # editor to x (HU) and alpha
 //     - kmeans: {k: 4, cluster: 0}                    # the k-means button, then a cluster
 //     - wait: 10                                      # frames
 //     - save_state: out/state.yaml                    # the Save-state button
@@ -30,14 +32,14 @@
 namespace stenomap::viewer {
 
 struct ScriptAction {
-  enum class Kind { Set, Drag, Click, Scroll, Brush, Roi, Crosshair, Invert, KMeans, Wait, SaveState, Screenshot };
+  enum class Kind { Set, Drag, Click, Scroll, Brush, Roi, Crosshair, Invert, TfPoint, KMeans, Wait, SaveState, Screenshot };
   Kind kind = Kind::Wait;
   int line = 0;                                            // 1-based line in the script
   std::vector<std::pair<std::string, std::string>> set;    // Set: key, value text
   std::string pane, axis, path;
   std::array<double, 2> from{0, 0}, to{0, 0};              // Drag, Brush (from[0], to[0]), Roi; Click/Crosshair/Scroll: from
   int button = 0;                                          // 0 left, 1 right, 2 middle
-  int count = 0;                                           // Scroll clicks, Wait frames, KMeans k
+  int count = 0;                                           // Scroll clicks, Wait frames, KMeans k, TfPoint index
   int cluster = 0;                                         // KMeans
 };
 

@@ -50,7 +50,12 @@ void draw_tf_editor(ViewerUi& ui, float width) {
   const double lo = ui.tf_range[0], hi = ui.tf_range[1];
   const float h = 110, strip = 14;
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
-  auto x_of = [&](double v) { return p0.x + float((v - lo) / (hi - lo)) * width; };
+  ui.tf_canvas_min = p0;
+  ui.tf_canvas_size = ImVec2(width, h);
+  if (ui.tf_point >= int(tf.opacity.size())) ui.tf_point = -1;  // the TF was replaced
+  if (ui.tf_color >= int(tf.colors.size())) ui.tf_color = -1;
+  if (ui.tf_color_drag >= int(tf.colors.size())) ui.tf_color_drag = -1;
+  auto x_of = [&](double v) { return p0.x + float((v - lo) / (hi - lo) * width); };
   auto value_of = [&](float x) { return lo + double((x - p0.x) / width) * (hi - lo); };
   auto y_of = [&](float a) { return p0.y + (1 - a) * h; };
   ImDrawList* draw = ImGui::GetWindowDrawList();
@@ -114,8 +119,8 @@ void draw_tf_editor(ViewerUi& ui, float width) {
   ImGui::InvisibleButton("tf_colors", ImVec2(width, strip + 10), ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
   auto colour_y = [&](const render::ColorPoint&) { return s0.y + strip + 4; };
   if (ImGui::IsItemActivated()) {
-    int hit = nearest(tf.colors, colour_y);
-    if (hit >= 0) ui.tf_color = hit;
+    ui.tf_color_drag = nearest(tf.colors, colour_y);
+    if (ui.tf_color_drag >= 0) ui.tf_color = ui.tf_color_drag;
     ui.tf_point = -1;
   }
   if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
@@ -125,14 +130,15 @@ void draw_tf_editor(ViewerUi& ui, float width) {
     auto it = tf.colors.insert(std::upper_bound(tf.colors.begin(), tf.colors.end(), p, [](auto& a, auto& b) { return a.x < b.x; }), p);
     ui.tf_color = int(it - tf.colors.begin());
     changed = true;
-  } else if (ImGui::IsItemClicked(ImGuiMouseButton_Right) && ui.tf_color >= 0 && tf.colors.size() > 1) {
-    tf.colors.erase(tf.colors.begin() + ui.tf_color);
-    ui.tf_color = -1;
+  } else if (ImGui::IsItemClicked(ImGuiMouseButton_Right) && ui.tf_color_drag >= 0 && tf.colors.size() > 1) {
+    tf.colors.erase(tf.colors.begin() + ui.tf_color_drag);
+    ui.tf_color = ui.tf_color_drag = -1;
     changed = true;
-  } else if (ImGui::IsItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left) && ui.tf_color >= 0 && io.MouseDelta.x != 0) {
-    auto& p = tf.colors[size_t(ui.tf_color)];
-    double left = ui.tf_color > 0 ? tf.colors[size_t(ui.tf_color) - 1].x : -1e30;
-    double right = size_t(ui.tf_color) + 1 < tf.colors.size() ? tf.colors[size_t(ui.tf_color) + 1].x : 1e30;
+  } else if (ImGui::IsItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left) && ui.tf_color_drag >= 0 && io.MouseDelta.x != 0) {
+    const int i = ui.tf_color_drag;
+    auto& p = tf.colors[size_t(i)];
+    double left = i > 0 ? tf.colors[size_t(i) - 1].x : -1e30;
+    double right = size_t(i) + 1 < tf.colors.size() ? tf.colors[size_t(i) + 1].x : 1e30;
     p.x = std::clamp(value_of(io.MousePos.x), left, right);
     changed = true;
   }
@@ -155,6 +161,7 @@ void draw_tf_editor(ViewerUi& ui, float width) {
     try {
       s.set_tf(render::read_paraview_preset(ui.preset_path));
       ui.histogram.clear();
+      ui.tf_point = ui.tf_color = ui.tf_color_drag = -1;
       ui.report("loaded " + ui.preset_path, false);
     } catch (const std::exception& e) {
       ui.report(e.what(), true);

@@ -54,6 +54,7 @@ void draw_view3d(ViewerUi& ui) {
       view.camera.azimuth_deg = std::remainder(view.camera.azimuth_deg - 0.5 * io.MouseDelta.x, 360.0);
       view.camera.elevation_deg = std::clamp(view.camera.elevation_deg + 0.5 * io.MouseDelta.y, -89.0, 89.0);
     } else {
+      if (ui.session.state().follow_crosshair) ui.session.set_follow_crosshair(false);  // a pan moves the orbit centre
       Vec3 extent = render::volume_extent(g);
       std::array<double, 3> at = view.camera.look_at.value_or(std::array<double, 3>{extent[0] / 2, extent[1] / 2, extent[2] / 2});
       double mm_per_pixel = 2.0 * frame.half_height / view.height;

@@ -27,6 +27,7 @@ ViewState load_view_state(const std::string& path) {
   const YAML::Node root = r.load("state");
   r.keys(root, "state", {"title", "panel_size", "backend", "panels", "view"});
   ViewState s;
+  s.title = r.scalar<std::string>(root, "title", "", "a title");
   auto size = r.numbers(root, "panel_size", {512, 512}, 2);
   if (size[0] < 8 || size[1] < 8 || size[0] > 4096 || size[1] > 4096)
     r.fail(root["panel_size"], "panel_size", "expected a width and height between 8 and 4096 pixels");
@@ -90,6 +91,7 @@ std::string view_state_yaml(const ViewState& s) {
   YAML::Emitter out;
   out << YAML::Comment("stenomap view state: `stenomap figure` renders its 3D pane, `stenomap view --state` reopens it");
   out << YAML::BeginMap;
+  if (!s.title.empty()) out << YAML::Key << "title" << YAML::Value << s.title;
   out << YAML::Key << "panel_size" << YAML::Value << YAML::Flow << std::vector<int>{s.panel.view.width, s.panel.view.height};
   out << YAML::Key << "backend" << YAML::Value << s.backend;
   out << YAML::Key << "panels" << YAML::Value << YAML::BeginSeq << YAML::BeginMap;

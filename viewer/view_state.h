@@ -42,6 +42,7 @@ enum class SelectionMode { None, Roi, Brush, KMeans };
 const char* to_string(SelectionMode m);
 
 struct ViewState {
+  std::string title;                // of the figure `stenomap figure` makes of the state
   render::RenderPanel panel;        // the 3D pane
   std::string backend = "gl";
   std::string features;             // feature table (.sft); "" = none

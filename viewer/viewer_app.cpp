@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "framework/render/paraview_preset.h"
 #include "framework/util/atomic_file.h"
 #include "framework/util/error.h"
 #include "framework/util/results.h"
@@ -166,6 +167,17 @@ class ScriptPlayer {
         click(ImVec2(float(r.x + ui.pcp_frame.axis_x[axis]), float(r.y + ui.pcp_frame.y(0.5))), 1);
         break;
       }
+      case K::TfPoint: {
+        const auto& points = s.state().panel.tf.opacity;
+        if (size_t(a.count) >= points.size())
+          throw usage_error("tf_point.index", fmt::format("the TF has {} opacity points", points.size()));
+        const auto& p = points[size_t(a.count)];
+        const Rect& c = ui.layout.controls;
+        if (ui.tf_canvas_min.y < c.y || ui.tf_canvas_min.y + ui.tf_canvas_size.y > c.y + c.h)
+          throw usage_error("tf_point", "the TF editor is not inside the visible controls (a larger --size shows more of them)");
+        drag(ui.tf_point_position(p.x, p.alpha), ui.tf_point_position(a.to[0], a.to[1]), 0);
+        break;
+      }
       case K::KMeans:
         s.run_kmeans(a.count);
         s.select_cluster(a.cluster);
@@ -200,6 +212,7 @@ class ScriptPlayer {
     };
     render::ViewSettings& v = s.view();
     if (key == "strategy") s.set_strategy(value);
+    else if (key == "tf") s.set_tf(render::read_paraview_preset(value));
     else if (key == "step") v.step_voxels = float(number());
     else if (key == "shading") v.shading.enabled = flag();
     else if (key == "perspective") v.camera.perspective = flag();
@@ -316,7 +329,10 @@ int run_viewer(ViewerSession& session, const ViewerOptions& options) {
   const bool scripted = options.script || !options.screenshot.empty();
   const Script no_actions;
   std::optional<ScriptPlayer> player;
-  if (scripted) player.emplace(options.script ? *options.script : no_actions);
+  if (scripted) {
+    player.emplace(options.script ? *options.script : no_actions);
+    ImGui::GetIO().MouseDoubleClickTime = 0;  // scripted clicks in one place stay single clicks
+  }
   bool screenshot_done = options.screenshot.empty();
   glfwSwapInterval(scripted ? 0 : 1);
 
@@ -331,7 +347,11 @@ int run_viewer(ViewerSession& session, const ViewerOptions& options) {
       ui.shown_key = frame->key;
       ui.last_frame_seconds = frame->seconds;
     }
-    if (std::string e = worker.error(); !e.empty() && e != ui.status) ui.report(e, true);
+    std::string fatal;  // in a scripted run, what stops it (after this frame is complete)
+    if (std::string e = worker.error(); !e.empty()) {
+      if (e != ui.status) ui.report(e, true);
+      if (player) fatal = e;
+    }
 
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
@@ -365,6 +385,7 @@ int run_viewer(ViewerSession& session, const ViewerOptions& options) {
           worker.request({session.scene(), session.scene_version(), v, key});
         } catch (const std::exception& e) {
           ui.report(e.what(), true);
+          if (player) fatal = e.what();
         }
       }
     }
@@ -376,6 +397,7 @@ int run_viewer(ViewerSession& session, const ViewerOptions& options) {
     glClearColor(0.08f, 0.08f, 0.09f, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (!fatal.empty()) throw runtime_error("stenomap view", "the 3D view cannot be rendered: " + fatal);
 
     if (player) {
       const bool settled = ui.shown_key == full && worker.idle() && !ImGui::IsAnyItemActive();

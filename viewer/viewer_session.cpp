@@ -74,6 +74,7 @@ ViewerSession::ViewerSession(ViewState state) : state_(std::move(state)) {
   }
   update_selection();
   apply_links();
+  scene();  // the strategy is built now, so that one that cannot be is refused at the start
 }
 
 // ---- the 3D view
@@ -99,6 +100,7 @@ void ViewerSession::resolve_strategy_parameters(const std::string& name, const s
 
 void ViewerSession::set_strategy(const std::string& name) {
   if (name == state_.panel.strategy) return;
+  Registry::instance().get(PluginKind::TransferFunction, name);  // an unknown name names the closest
   std::vector<std::string> assignments;
   if (auto it = parameters_by_strategy_.find(name); it != parameters_by_strategy_.end())
     for (const auto& [k, v] : it->second) assignments.push_back(k + "=" + v);
@@ -107,6 +109,7 @@ void ViewerSession::set_strategy(const std::string& name) {
   inputs.selection = selection_;
   render::make_strategy(name, assignments, inputs);  // throws when it cannot be built
   resolve_strategy_parameters(name, assignments);
+  ++scene_version_;
 }
 
 void ViewerSession::set_parameter(const std::string& key, const std::string& text) {
@@ -281,6 +284,8 @@ void ViewerSession::update_selection() {
       rows_ = texture::select_brush(t, state_.brush);
     } else if (state_.selection == SelectionMode::KMeans && clusters_) {
       rows_ = texture::select_cluster(*clusters_, state_.cluster);
+    } else if (state_.selection == SelectionMode::None && loaded_selection_) {  // a state's selection file
+      for (size_t r = 0; r < t.rows(); ++r) rows_[r] = (*loaded_selection_)[t.voxels[r]] != 0;
     }
     selection_ = texture::selection_volume(t, rows_);
   } else {
@@ -296,7 +301,8 @@ void ViewerSession::update_selection() {
   }
   selected_voxels_ = size_t(std::count_if(selection_.begin(), selection_.end(), [](uint8_t v) { return v != 0; }));
   ++selection_version_;
-  ++scene_version_;
+  const auto& inputs = strategy_info().inputs;
+  if (std::find(inputs.begin(), inputs.end(), "selection") != inputs.end()) ++scene_version_;
 }
 
 std::shared_ptr<const render::RenderScene> ViewerSession::scene() const {

@@ -34,6 +34,9 @@ Layout make_layout(int view_width, int view_height);
 // An RGB texture of the window's context, replaced in place.
 class Texture {
  public:
+  Texture() = default;
+  Texture(const Texture&) = delete;
+  Texture& operator=(const Texture&) = delete;
   ~Texture();
   void upload(const render::Image& image, bool smooth);
   void upload_bgr(const uint8_t* data, int width, int height);
@@ -102,7 +105,16 @@ struct ViewerUi {
   // transfer-function editor
   std::array<double, 2> tf_range{0, 1};
   std::vector<float> histogram;  // log(1 + count), normalised to [0,1]
-  int tf_point = -1, tf_color = -1;
+  int tf_point = -1;             // the opacity point being dragged
+  int tf_color = -1;             // the colour point in the picker
+  int tf_color_drag = -1;        // the colour point being dragged
+  ImVec2 tf_canvas_min, tf_canvas_size;  // the opacity canvas as last drawn
+
+  // Window position of an opacity (x in HU, alpha) on the TF editor's canvas.
+  ImVec2 tf_point_position(double x, double alpha) const {
+    return ImVec2(float(tf_canvas_min.x + (x - tf_range[0]) / (tf_range[1] - tf_range[0]) * tf_canvas_size.x),
+                  float(tf_canvas_min.y + (1 - alpha) * tf_canvas_size.y));
+  }
 
   void report(const std::string& message, bool error);
   std::string full_key() const;   // the key of the full-resolution frame of the current state

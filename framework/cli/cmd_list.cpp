@@ -23,6 +23,7 @@ void print_kind(PluginKind kind) {
   fmt::print("{} ({})\n", to_string(kind), plugins.size());
   for (const PluginInfo* p : plugins) {
     fmt::print("  {:<18} {}\n", p->name, p->doc);
+    if (!p->inputs.empty()) fmt::print("      reads: {}\n", fmt::join(p->inputs, ", "));
     for (const auto& s : p->params)
       fmt::print("      {:<18} {:<10} {:<12} {:<16} {:<7} {}\n", s.name, to_string(s.type), format_param(s.default_value),
                  range_of(s), s.unit, s.doc);
@@ -56,7 +57,7 @@ Command list_command(CLI::App& parent) {
                     if (!s.choices.empty()) e["choices"] = s.choices;
                     params.push_back(e);
                   }
-                  j[to_string(k)].push_back({{"name", p->name}, {"doc", p->doc}, {"params", params}});
+                  j[to_string(k)].push_back({{"name", p->name}, {"doc", p->doc}, {"params", params}, {"inputs", p->inputs}});
                 }
               fmt::print("{}\n", j.dump(2));
               return 0;

@@ -25,6 +25,9 @@ struct PluginInfo {
   std::string name;
   std::string doc;  // one line; the dissertation's equation or the paper it follows
   ParamSchema params;
+  // Volumes besides the intensity that the plugin reads, by name (TF strategies:
+  // "stenosis_map", "selection"); tools rebuild a plugin only when one of these changes.
+  std::vector<std::string> inputs = {};
 };
 
 class Registry {

@@ -164,12 +164,19 @@ struct GlRayCaster::State {
   GLuint intensity = 0;
   Volume<float> intensity_volume;
 
+  std::string program_source;  // the program outlives scenes with the same shader
+  bool loaded = false;         // the last load() completed
+
   void release_scene() {
-    if (program) glDeleteProgram(program);
     if (textures.size() > 1) glDeleteTextures(GLsizei(textures.size() - 1), textures.data() + 1);
     if (tf) glDeleteTextures(1, &tf);
-    program = tf = 0;
+    tf = 0;
     textures.clear();
+  }
+  void release_program() {
+    if (program) glDeleteProgram(program);
+    program = 0;
+    program_source.clear();
   }
   void release_intensity() {
     if (intensity) glDeleteTextures(1, &intensity);
@@ -188,6 +195,7 @@ GlRayCaster::~GlRayCaster() {
     return;  // the context goes with its objects
   }
   state_->release_scene();
+  state_->release_program();
   state_->release_intensity();
   glDeleteVertexArrays(1, &state_->vao);
 }
@@ -196,20 +204,32 @@ void GlRayCaster::load(const RenderScene& scene) {
   check_scene(scene);
   State& s = *state_;
   s.context.make_current();
+  s.loaded = false;
   s.release_scene();
   s.scene = scene;
   s.table = TransferFunctionTable::bake(scene.tf);
 
-  GLuint vs = compile(GL_VERTEX_SHADER, vertex_shader), fs = compile(GL_FRAGMENT_SHADER, fragment_shader_source(*scene.strategy));
-  s.program = glCreateProgram();
-  glAttachShader(s.program, vs);
-  glAttachShader(s.program, fs);
-  glLinkProgram(s.program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(s.program, GL_LINK_STATUS, &ok);
-  if (!ok) throw runtime_error("OpenGL shader", "the ray-casting program did not link");
+  const std::string source = fragment_shader_source(*scene.strategy);
+  if (!s.program || source != s.program_source) {  // a new parameter value keeps the program
+    if (s.program) glDeleteProgram(s.program);
+    s.program = 0;
+    s.program_source.clear();
+    GLuint vs = compile(GL_VERTEX_SHADER, vertex_shader), fs = compile(GL_FRAGMENT_SHADER, source);
+    GLuint program = glCreateProgram();
+    glAttachShader(program, vs);
+    glAttachShader(program, fs);
+    glLinkProgram(program);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+      glDeleteProgram(program);
+      throw runtime_error("OpenGL shader", "the ray-casting program did not link");
+    }
+    s.program = program;
+    s.program_source = source;
+  }
 
   const Geometry& g = scene.intensity.geometry();
   GLint max_size = 0;
@@ -231,11 +251,12 @@ void GlRayCaster::load(const RenderScene& scene) {
   glTextureParameteri(s.tf, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTextureParameteri(s.tf, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTextureParameteri(s.tf, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  s.loaded = true;
 }
 
 Image GlRayCaster::render(const ViewSettings& view) {
   State& s = *state_;
-  if (!s.program) throw runtime_error("render", "no scene loaded");
+  if (!s.loaded) throw runtime_error("render", "no scene loaded");
   s.context.make_current();
   const Geometry& g = s.scene.intensity.geometry();
   const MarchParameters m = march_parameters(g, view);

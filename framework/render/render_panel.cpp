@@ -99,7 +99,7 @@ std::vector<std::string> RenderPanel::assignments() const {
 
 const std::vector<std::string>& render_panel_keys() {
   static const std::vector<std::string> keys{"volume", "volume_is_map", "map", "selection", "tf", "strategy", "set",
-                                             "camera", "look_at", "perspective", "background", "clip", "step", "shading"};
+                                             "camera", "look_at", "perspective", "fov", "background", "clip", "step", "shading"};
   return keys;
 }
 
@@ -127,6 +127,8 @@ RenderPanel read_render_panel(const FigureReader& r, const YAML::Node& p, const 
   view.camera.elevation_deg = cam[1];
   view.camera.zoom = cam[2];
   view.camera.perspective = r.scalar<bool>(p, "perspective", false, "true or false");
+  view.camera.fov_deg = r.scalar<double>(p, "fov", view.camera.fov_deg, "a vertical field of view in degrees");
+  if (!(view.camera.fov_deg > 1 && view.camera.fov_deg < 170)) r.fail(p["fov"], "fov", "expected a field of view between 1 and 170 degrees");
   if (p["look_at"]) {
     auto at = r.numbers(p, "look_at", {}, 3);
     view.camera.look_at = std::array<double, 3>{at[0], at[1], at[2]};
@@ -189,6 +191,7 @@ void emit_render_panel(YAML::Emitter& out, const RenderPanel& panel) {
     list(shortest_texts(std::vector<double>(v.camera.look_at->begin(), v.camera.look_at->end())));
   }
   out << YAML::Key << "perspective" << YAML::Value << v.camera.perspective;
+  out << YAML::Key << "fov" << YAML::Value << shortest_text(v.camera.fov_deg);
   out << YAML::Key << "background" << YAML::Value;
   list({shortest_text(v.background.r), shortest_text(v.background.g), shortest_text(v.background.b)});
   out << YAML::Key << "clip" << YAML::Value;

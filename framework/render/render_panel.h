@@ -15,6 +15,7 @@
 //   camera: [0, 20, 1.0]      # azimuth, elevation (degrees), zoom
 //   look_at: [16, 16, 16]     # mm from the volume's first corner (default: its centre)
 //   perspective: false
+//   fov: 30                   # vertical field of view (degrees), perspective only
 //   background: [0, 0, 0]
 //   clip: [0, 0, 0, 1, 1, 1]  # fractions of the extent
 //   step: 0.5                 # voxels

@@ -55,7 +55,8 @@ STENOMAP_REGISTER_PLUGIN(
     (PluginInfo{PluginKind::TransferFunction, "multidim",
                 "multi-dimensional TF of Chapter 4: feature-space selection in the highlight colour, the rest by the 1D TF",
                 {float_list_param("highlight_color", {1.0, 0.0, 0.0}, 0.0, 1.0, "", "colour of the selected voxels"),
-                 float_param("context_opacity", 1.0, 0.0, 1.0, "", "opacity factor of the unselected voxels")}}),
+                 float_param("context_opacity", 1.0, 0.0, 1.0, "", "opacity factor of the unselected voxels")},
+                {"selection"}}),
     TransferFunctionFactory(make_multidim));
 
 }  // namespace

@@ -64,7 +64,8 @@ STENOMAP_REGISTER_PLUGIN(
                 {float_param("delta", 1.0, 0.0, 1.0, "", "modulation base: alpha *= delta + (1 - delta) S_map (3.14)"),
                  float_param("t_constrict", kDefaultTConstrict, 0.0, 1.0, "", "S_map above this is drawn in the constriction colour (3.12)"),
                  float_list_param("constrict_color", {0.0, 0.0, 1.0}, 0.0, 1.0, "",
-                                  "C_constrict, r,g,b (blue as in Figure 3.9)")}}),
+                                  "C_constrict, r,g,b (blue as in Figure 3.9)")},
+                {"stenosis_map"}}),
     TransferFunctionFactory(make_stenosis));
 
 }  // namespace

@@ -57,6 +57,7 @@ TEST_CASE("script errors name the file, the line and what was expected") {
   CHECK_THAT(error_of("  - drag: {pane: 3d, from: [0, 2], to: [1, 1]}\n"), Catch::Contains("pane fractions in [0,1]"));
   CHECK_THAT(error_of("  - roi: {pane: pcp, from: [0, 0], to: [1, 1]}\n"), Catch::Contains("axial, coronal, sagittal"));
   CHECK_THAT(error_of("  - kmeans: {k: 1}\n"), Catch::Contains("between 2 and 16"));
+  CHECK_THAT(error_of("  - tf_point: {index: 0, to: [100, 1.5]}\n"), Catch::Contains("alpha in [0,1]"));
   CHECK_THAT(error_of("  - click: {pane: 3d, at: [0.5, 0.5], button: fourth}\n"), Catch::Contains("left, right or middle"));
   CHECK_THAT(error_of("  - drag: {pane: 3d, from: [0, 0], to: [1, 1], speed: 2}\n"), Catch::Contains("unknown key"));
   CHECK_THROWS_WITH(load_script(dir / "none.yaml"), Catch::Contains("no such script file"));

@@ -2,6 +2,7 @@
 // headless render of the saved state, state round trips, and the no-display error.
 #include <catch2/catch.hpp>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "framework/render/image.h"
@@ -136,10 +137,11 @@ TEST_CASE("parallel-coordinates axes move and invert with the mouse, and k-means
   - drag: {pane: pcp, from: [0.18135, 0.84], to: [0.81865, 0.84]}
   - invert: map
   - kmeans: {k: 3, cluster: 1}
+  - tf_point: {index: 1, to: [260, 0.6]}
   - save_state: s.yaml
 )");
   auto r = test::run_command("cd " + d.dir.path.string() + " && " + with_xvfb() +
-                             " view volume.mha --features features.sft --size 160x160 --script axes.yaml");
+                             " view volume.mha --features features.sft --tf lumen.json --size 160x160 --script axes.yaml");
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   viewer::ViewState s = viewer::load_view_state(d.path("s.yaml"));
@@ -149,6 +151,69 @@ TEST_CASE("parallel-coordinates axes move and invert with the mouse, and k-means
   CHECK(s.k == 3);
   CHECK(s.cluster == 1);
   CHECK(s.panel.strategy == "multidim");  // the default with a feature table and no map
+  // The TF editor's point 1 (250 HU, 0.3) was dragged: the canvas is 320 pixels over the
+  // histogram range (about 500 HU here) and 110 pixels over alpha in [0,1].
+  REQUIRE(s.panel.tf.opacity.size() == 3);
+  CHECK(s.panel.tf.opacity[1].x == Approx(260).margin(1.0));
+  CHECK(s.panel.tf.opacity[1].alpha == Approx(0.6).margin(0.5 / 110 + 1e-6));
+  CHECK(s.panel.tf.opacity[2].x == 400);
+}
+
+TEST_CASE("clicks and drags land on the voxels the slice panes draw there") {
+  // Found in the screenshot, not computed with the panes' own mapping: a tube's bright
+  // disc in the axial pane, and the ROI cube's orange right edge.
+  test::ViewerData d;
+  test::write_file(d.path("one.yaml"), R"(actions:
+  - crosshair: {pane: coronal, at: [16, 4]}
+  - roi: {pane: axial, from: [2, 2], to: [5, 29]}
+  - save_state: one.yaml
+)");
+  const std::string run = "cd " + d.dir.path.string() + " && " + with_xvfb();
+  auto r = test::run_command(run + " view volume.mha --size 256x256 --script one.yaml --screenshot one.png");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  auto pane = nlohmann::json::parse(test::read_file(d.path("one.png.json")))["panes"]["axial"];
+  const int px = pane[0], py = pane[1], pw = pane[2], ph = pane[3];
+  render::Image axial = crop(render::read_png(d.path("one.png")), px, py, pw, ph);
+  // the right tube (x = 24 voxels): bright grey pixels in the right third
+  double sx = 0, sy = 0, n = 0;
+  int edge = -1, left_edge = 1 << 20;
+  for (int y = 0; y < ph; ++y)
+    for (int x = 0; x < pw; ++x) {
+      const uint8_t* c = axial.pixel(x, y);
+      if (x > pw * 0.6 && c[0] > 150 && std::abs(c[0] - c[2]) < 10) sx += x, sy += y, n += 1;
+      if (c[0] > 200 && c[1] > 150 && c[1] < 230 && c[2] < 80) edge = std::max(edge, x), left_edge = std::min(left_edge, x);
+    }
+  REQUIRE(n > 10);
+  REQUIRE(edge > 0);
+  const double cx = sx / n, cy = sy / n;
+  test::write_file(d.path("two.yaml"), fmt::format(R"(actions:
+  - click: {{pane: axial, at: [{}, {}]}}
+  - drag: {{pane: axial, from: [{}, 0.5], to: [{}, 0.5]}}
+  - save_state: two.yaml
+  - drag: {{pane: axial, from: [{}, 0.5], to: [0.95, 0.5]}}
+  - save_state: three.yaml
+)", cx / pw, cy / ph, edge / double(pw), (edge + 13) / double(pw), left_edge / double(pw)));
+  r = test::run_command(run + " view --state one.yaml --script two.yaml");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  viewer::ViewState two = viewer::load_view_state(d.path("two.yaml"));
+  const auto& at = two.crosshair;
+  CHECK(std::abs(at[0] - 24) <= 1);
+  CHECK(std::abs(at[1] - 16) <= 1);
+  CHECK(at[2] == 4);
+  CHECK(d.scene.intensity(at[0], at[1], at[2]) > 150);  // inside the lumen
+  REQUIRE(two.roi);
+  CHECK((*two.roi)[0] == 2);                                    // the left edge stays
+  CHECK((*two.roi)[3] >= 8);                                    // 13 pixels at 2.5 pixels a voxel to the right
+  CHECK((*two.roi)[3] <= 11);
+  CHECK((*two.roi)[1] == 2);
+  CHECK((*two.roi)[4] == 29);
+  // the left edge dragged past the right one stops there
+  viewer::ViewState three = viewer::load_view_state(d.path("three.yaml"));
+  REQUIRE(three.roi);
+  CHECK((*three.roi)[0] == (*two.roi)[3]);
+  CHECK((*three.roi)[3] == (*two.roi)[3]);
 }
 
 TEST_CASE("script errors stop the viewer with the script's file and line") {

@@ -151,6 +151,32 @@ TEST_CASE("the viewer checks parameters against the strategy's declaration") {
   CHECK(s.scene_version() > version);
 }
 
+TEST_CASE("a state whose strategy cannot be built is refused when it is opened") {
+  test::ViewerData d;
+  ViewState st = initial_state(d, false, false);
+  st.panel.strategy = "stenosis";
+  CHECK_THROWS_WITH(ViewerSession(st), Catch::Contains("map"));
+}
+
+TEST_CASE("with the crosshair and ROI links on, a saved state reopens to the same file") {
+  test::ViewerData d;
+  ViewerSession s(initial_state(d, false, false));
+  s.set_follow_crosshair(true);
+  s.set_clip_to_roi(true);
+  s.set_roi({4, 5, 6, 20, 21, 22});
+  s.set_crosshair({10, 11, 12});
+  s.save(d.path("linked.yaml"));
+  ViewerSession again(load_view_state(d.path("linked.yaml")));
+  CHECK(again.view().camera.look_at == s.view().camera.look_at);
+  again.save(d.path("linked.yaml"));
+  const std::string first = test::read_file(d.path("linked.yaml"));
+  ViewerSession third(load_view_state(d.path("linked.yaml")));
+  third.save(d.path("linked.yaml"));
+  CHECK(test::read_file(d.path("linked.yaml")) == first);
+  CHECK(third.state().follow_crosshair);
+  CHECK(third.view().clip.lo[1] == Approx(5.0 / 32));
+}
+
 TEST_CASE("a strategy that cannot be built is refused and the current one kept") {
   test::ViewerData d;
   ViewerSession s(initial_state(d, false, false));
