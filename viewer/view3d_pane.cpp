@@ -1,6 +1,6 @@
 // The 3D pane: the ray-cast image, orbit (left drag), pan (right or middle drag, or
-// shift + left), zoom (wheel). While the mouse is over a slice pane, the crosshair is
-// marked in the 3D view.
+// shift + left), zoom (wheel). While the mouse is over a slice pane, the crosshair and
+// the ROI cube are drawn over the 3D view.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -82,6 +82,20 @@ void draw_view3d(ViewerUi& ui) {
       p1[a] = extent[a];
       ImVec2 s0, s1;
       if (project(frame, r, p0, s0) && project(frame, r, p1, s1)) draw->AddLine(s0, s1, colours[a], 1.5f);
+    }
+    if (const auto& roi = ui.session.state().roi) {  // and the ROI cube as a wire frame
+      auto corner = [&](int i) {
+        Vec3 p;
+        for (int a = 0; a < 3; ++a) p[a] = float(double((i >> a) & 1 ? (*roi)[a + 3] + 1 : (*roi)[a]) * g.spacing[a]);
+        return p;
+      };
+      for (int i = 0; i < 8; ++i)
+        for (int a = 0; a < 3; ++a)
+          if (!((i >> a) & 1)) {
+            ImVec2 s0, s1;
+            if (project(frame, r, corner(i), s0) && project(frame, r, corner(i | (1 << a)), s1))
+              draw->AddLine(s0, s1, IM_COL32(255, 204, 0, 255), 1.0f);
+          }
     }
   }
   ImGui::End();

@@ -47,6 +47,7 @@ class Window {
       throw runtime_error("stenomap view", "cannot create a window with OpenGL 4.5: " + glfw_error);
     }
     glfwMakeContextCurrent(window_);
+    glfwFocusWindow(window_);  // Dear ImGui's GLFW backend reads the pointer only while the window has focus
   }
   ~Window() {
     glfwDestroyWindow(window_);
