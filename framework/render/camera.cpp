@@ -32,6 +32,16 @@ Camera Camera::parse(const std::string& text, const std::string& what) {
   return c;
 }
 
+std::array<double, 9> orthonormal_direction(const Geometry& g) {
+  const auto& d = g.direction;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      double dot = d[i] * d[j] + d[3 + i] * d[3 + j] + d[6 + i] * d[6 + j];  // columns i and j
+      if (std::abs(dot - (i == j ? 1.0 : 0.0)) > 1e-3) return {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    }
+  return d;
+}
+
 Vec3 volume_extent(const Geometry& g) {
   return {float(g.size[0] * g.spacing[0]), float(g.size[1] * g.spacing[1]), float(g.size[2] * g.spacing[2])};
 }
@@ -44,9 +54,18 @@ RayFrame ray_frame(const Camera& camera, const Geometry& g, int width, int heigh
   double az = camera.azimuth_deg * std::numbers::pi / 180;
   double el = std::clamp(camera.elevation_deg, -89.9, 89.9) * std::numbers::pi / 180;
   RayFrame f;
+  // The view in the patient frame, then its vectors in the volume frame: v_volume = D^T v_patient.
   f.forward = normalized({float(-std::sin(az) * std::cos(el)), float(std::cos(az) * std::cos(el)), float(-std::sin(el))});
   f.right = normalized(cross(f.forward, {0, 0, 1}));
   f.up = cross(f.right, f.forward);
+  const std::array<double, 9> d = orthonormal_direction(g);
+  auto to_volume = [&](const Vec3& v) {
+    return Vec3{float(d[0] * v[0] + d[3] * v[1] + d[6] * v[2]), float(d[1] * v[0] + d[4] * v[1] + d[7] * v[2]),
+                float(d[2] * v[0] + d[5] * v[1] + d[8] * v[2])};
+  };
+  f.forward = to_volume(f.forward);
+  f.right = to_volume(f.right);
+  f.up = to_volume(f.up);
   f.perspective = camera.perspective;
   f.aspect = float(width) / float(height);
   float distance;

@@ -1,9 +1,13 @@
 #pragma once
 // The camera orbits a look-at point of the volume. Rendering happens in the volume's own
 // frame: the box [0, n_x*s_x] x [0, n_y*s_y] x [0, n_z*s_z] mm (the voxel grid with its
-// spacing; origin and direction are not applied). Azimuth 0, elevation 0 looks along +y
-// with +z up and +x to the right (for an LPS CT: from anterior, head up, radiological
-// left-right). Azimuth turns the eye about z, positive elevation raises it towards +z.
+// spacing; the origin does not matter to a view), while the view is set in the patient
+// frame: azimuth 0, elevation 0 looks along the patient's +y with +z up and +x to the
+// right (for LPS: from anterior, head up, radiological left-right), whatever the image's
+// direction matrix D; the ray caster gets the view's vectors as D^T v. Azimuth turns the
+// eye about the patient's z, positive elevation raises it towards +z. A direction that is
+// not orthonormal (ITK requires one) is taken as the identity. look_at is in mm of the
+// volume frame.
 #include <array>
 #include <optional>
 #include <string>
@@ -40,6 +44,9 @@ struct RayFrame {
 
 // Extent of the volume box in mm.
 Vec3 volume_extent(const Geometry& g);
+// The image's direction (columns: the index axes in patient coordinates), or the identity
+// when it is not orthonormal.
+std::array<double, 9> orthonormal_direction(const Geometry& g);
 RayFrame ray_frame(const Camera& camera, const Geometry& g, int width, int height);
 
 }  // namespace stenomap::render

@@ -72,3 +72,14 @@ TEST_CASE("camera text is az,el,zoom and anything else is refused naming the opt
   CHECK_THROWS_WITH(Camera::parse("a,b,c", "--camera"), Catch::Contains("az,el,zoom"));
   CHECK_THROWS_WITH(Camera::parse("0,0,0", "--camera"), Catch::Contains("zoom > 0"));
 }
+
+TEST_CASE("the view is set in the patient frame: a flipped direction maps the view's vectors") {
+  Geometry g = cube(10, 1);
+  g.direction = {-1, 0, 0, 0, -1, 0, 0, 0, 1};  // NIfTI-like RAS data read as LPS: x and y flipped
+  RayFrame f = ray_frame(Camera{}, g, 100, 100);
+  CHECK(f.forward[1] == Approx(-1));  // looking along the patient's +y is along the index's -y
+  CHECK(f.right[0] == Approx(-1));
+  CHECK(f.up[2] == Approx(1));
+  g.direction = {1, 0.5, 0, 0, 1, 0, 0, 0, 1};  // not orthonormal: taken as the identity
+  CHECK(ray_frame(Camera{}, g, 100, 100).forward[1] == Approx(1));
+}

@@ -170,3 +170,42 @@ TEST_CASE("two GL renderers alive at once both render, and one outlives the othe
   }
   CHECK(compare(first->render(small_view()), before).max_abs == 0);
 }
+
+TEST_CASE("an image stored flipped renders as the same patient, on both backends") {
+  // A tube along z and a blob near the top: stored once in index order, once with x and z
+  // reversed and a direction that says so. Both are the same patient and render alike.
+  Geometry g;
+  g.size = {32, 24, 28};
+  g.spacing = {0.5, 0.6, 0.7};
+  Volume<float> plain(g, -100.0f);
+  for (int64_t z = 0; z < 28; ++z)
+    for (int64_t y = 0; y < 24; ++y)
+      for (int64_t x = 0; x < 32; ++x) {
+        const double px = (x + 0.5) * 0.5, py = (y + 0.5) * 0.6, pz = (z + 0.5) * 0.7;
+        if (std::hypot(px - 5, py - 7) < 1.5) plain(x, y, z) = 400;
+        if (std::hypot(px - 11, py - 7, pz - 15) < 2.5) plain(x, y, z) = 400;
+      }
+  Geometry fg = g;
+  fg.direction = {-1, 0, 0, 0, 1, 0, 0, 0, -1};
+  Volume<float> flipped(fg);
+  for (int64_t z = 0; z < 28; ++z)
+    for (int64_t y = 0; y < 24; ++y)
+      for (int64_t x = 0; x < 32; ++x) flipped(31 - x, y, 27 - z) = plain(x, y, z);
+  for (Backend b : {Backend::Cpu, Backend::Gl}) {
+    INFO("backend " << to_string(b));
+    ViewSettings view = small_view(30, 20);
+    auto render = [&](const Volume<float>& v) {
+      RenderScene scene{v, lumen_tf(), std::make_shared<test::PlainStrategy>()};
+      return render_with(b, scene, view);
+    };
+    Image a = render(plain), c = render(flipped);
+    ImageDifference same = compare(a, c, 8);
+    INFO("plain against flipped: " << same.describe());
+    CHECK(same.mean_abs <= 1.0 / 255);
+    CHECK(same.share_above <= 0.005);
+    // and the test can fail: without its direction the flipped image is another view
+    Volume<float> wrong = flipped;
+    wrong.geometry().direction = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    CHECK(compare(a, render(wrong), 8).share_above > 0.05);
+  }
+}
