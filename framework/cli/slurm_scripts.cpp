@@ -28,7 +28,7 @@ std::string emit_slurm_scripts(const std::string& experiment, const std::string&
   if (shards == 0) {
     size_t datasets = 0;
     const SweepBackend backend = plugin_sweep_backend();
-    for (const auto& d : ex.datasets) datasets += backend.load(d, ex.seed).size();
+    for (const auto& d : ex.datasets) datasets += backend.list(d, ex.seed).size();
     shards = std::max<size_t>(1, datasets);
   }
   ensure_directory(out_dir);

@@ -49,23 +49,33 @@ std::string expand(const std::string& pattern, const std::string& image) {
   return out;
 }
 
-std::vector<SweepDataset> load_datasets(const DatasetSpec& spec, int64_t seed) {
-  std::vector<SweepDataset> out;
+// Phantoms are generated when listed (a suite is made as a whole), each handed over once;
+// image files are only globbed here and read when the sweep reaches them.
+std::vector<DatasetSource> list_datasets(const DatasetSpec& spec, int64_t seed) {
+  std::vector<DatasetSource> out;
   if (spec.source != "image") {
-    for (auto& p : generate_phantoms(spec.name, static_cast<uint64_t>(seed)))
-      out.push_back({p.name, p.image, p.truth, p.segments, p.meta});
+    auto phantoms = std::make_shared<std::vector<PhantomDataset>>(generate_phantoms(spec.name, static_cast<uint64_t>(seed)));
+    for (size_t i = 0; i < phantoms->size(); ++i)
+      out.push_back({(*phantoms)[i].name, [phantoms, i] {
+                       PhantomDataset p = std::move((*phantoms)[i]);
+                       (*phantoms)[i] = PhantomDataset{};  // the sweep owns the voxels now
+                       return SweepDataset{p.name, p.image, p.truth, p.segments, p.meta};
+                     }});
     return out;
   }
   for (const auto& image : glob_files(spec.name)) {
-    SweepDataset d;
-    const std::string name = fs::path(image).filename().string();
-    d.name = name.substr(0, name.size() - full_extension(image).size());
-    d.image = read_volume<float>(image);
-    require_finite(d.image, image);
-    if (!spec.truth.empty()) d.truth = read_volume<uint8_t>(expand(spec.truth, image));
-    if (!spec.segments.empty()) d.segments = read_volume<uint16_t>(expand(spec.segments, image));
-    if (!spec.grades.empty()) d.grades = read_json(expand(spec.grades, image));
-    out.push_back(std::move(d));
+    const std::string file = fs::path(image).filename().string();
+    const std::string name = file.substr(0, file.size() - full_extension(image).size());
+    out.push_back({name, [spec, image, name] {
+                     SweepDataset d;
+                     d.name = name;
+                     d.image = read_volume<float>(image);
+                     require_finite(d.image, image);
+                     if (!spec.truth.empty()) d.truth = read_volume<uint8_t>(expand(spec.truth, image));
+                     if (!spec.segments.empty()) d.segments = read_volume<uint16_t>(expand(spec.segments, image));
+                     if (!spec.grades.empty()) d.grades = read_json(expand(spec.grades, image));
+                     return d;
+                   }});
   }
   return out;
 }
@@ -74,7 +84,7 @@ std::vector<SweepDataset> load_datasets(const DatasetSpec& spec, int64_t seed) {
 
 SweepBackend plugin_sweep_backend(const std::string& cache_dir) {
   SweepBackend b;
-  b.load = load_datasets;
+  b.list = list_datasets;
   b.make_cache = [cache_dir] { return std::static_pointer_cast<void>(std::make_shared<EigenFieldCache>(cache_dir)); };
   b.computations = [](const std::shared_ptr<void>& c) { return static_cast<EigenFieldCache*>(c.get())->computations(); };
   b.measure = [](const SweepDataset& d, const std::string& measure, const ParamSet& p, const std::shared_ptr<void>& c) {

@@ -68,22 +68,15 @@ SweepSummary run_sweep(const Experiment& ex, const SweepBackend& backend, const 
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<SweepPoint> points = expand_points(ex);
 
-  // Datasets are loaded (phantoms generated) up front, so the plan can name them, and
-  // each is freed once its points are done.
-  struct Entry {
-    size_t spec;
-    size_t within;
-  };
-  std::vector<std::vector<SweepDataset>> loaded(ex.datasets.size());
+  // The datasets are listed up front, so the plan can name them; each is read when
+  // its turn comes.
+  std::vector<DatasetSource> sources;
   std::vector<std::string> names;
-  std::vector<Entry> entries;
-  for (size_t s = 0; s < ex.datasets.size(); ++s) {
-    loaded[s] = backend.load(ex.datasets[s], ex.seed);
-    for (size_t k = 0; k < loaded[s].size(); ++k) {
-      names.push_back(loaded[s][k].name);
-      entries.push_back({s, k});
+  for (const DatasetSpec& spec : ex.datasets)
+    for (DatasetSource& s : backend.list(spec, ex.seed)) {
+      names.push_back(s.name);
+      sources.push_back(std::move(s));
     }
-  }
   if (opt.dry_run) {
     std::fputs(describe_plan(ex, names, points).c_str(), stdout);
     return {points.size(), names.size(), 0, 0, 0, 0};
@@ -108,8 +101,15 @@ SweepSummary run_sweep(const Experiment& ex, const SweepBackend& backend, const 
   SweepSummary summary{points.size(), names.size(), 0, 0, 0, 0};
   const size_t pairs = names.size() * points.size();
   Progress progress("sweep " + ex.name, static_cast<int64_t>(pairs));
-  for (size_t d = 0; d < entries.size(); ++d) {
-    const SweepDataset& ds = loaded[entries[d].spec][entries[d].within];
+  for (size_t d = 0; d < sources.size(); ++d) {
+    bool wanted = false;
+    for (const SweepPoint& p : points)
+      wanted = wanted || (opt.shard.contains(d * points.size() + p.index, pairs) && !done.count({d, p.index}));
+    if (!wanted) {
+      progress.advance(static_cast<int64_t>(points.size()));
+      continue;
+    }
+    const SweepDataset ds = sources[d].load();
     std::shared_ptr<void> cache = backend.make_cache();
     std::string last_key;
     Volume<float> map;
@@ -134,7 +134,6 @@ SweepSummary run_sweep(const Experiment& ex, const SweepBackend& backend, const 
       ++summary.rows_run;
     }
     summary.hessian_computations += backend.computations(cache);
-    loaded[entries[d].spec][entries[d].within] = SweepDataset{};  // free the voxels
   }
   out.close();
   progress.finish();

@@ -2,8 +2,10 @@
 // The sweep runner: every (dataset, point) pair of an experiment, in dataset-major
 // order so that each dataset is loaded once and its eigen fields are computed once per
 // (sigma, window) and reused for every threshold (the backend's per-dataset cache);
-// points that differ only in scoring reuse the map. Datasets run one after another;
-// each measure is multi-threaded inside.
+// points that differ only in scoring reuse the map. Datasets run one after another,
+// each read when the sweep reaches it and freed after its points, so memory holds one
+// dataset at a time; a dataset none of whose pairs this run does (another shard's, or
+// finished before a resume) is not read at all. Each measure is multi-threaded inside.
 //
 // Output folder:
 //   results.jsonl  one JSON row per (dataset, point), appended and flushed as it is done
@@ -35,9 +37,16 @@ struct SweepDataset {
   nlohmann::json grades;      // may be null
 };
 
+// One dataset of an experiment: its name, known before any voxel is read, and how to
+// read it.
+struct DatasetSource {
+  std::string name;
+  std::function<SweepDataset()> load;
+};
+
 struct SweepBackend {
-  // The datasets one entry of `datasets:` stands for.
-  std::function<std::vector<SweepDataset>(const DatasetSpec&, int64_t seed)> load;
+  // The datasets one entry of `datasets:` stands for, not yet read.
+  std::function<std::vector<DatasetSource>(const DatasetSpec&, int64_t seed)> list;
   // An opaque per-dataset cache (eigen fields) and how many Hessians it computed.
   std::function<std::shared_ptr<void>()> make_cache;
   std::function<size_t(const std::shared_ptr<void>&)> computations;

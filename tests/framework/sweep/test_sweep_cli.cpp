@@ -2,6 +2,7 @@
 // once per dataset for a threshold sweep, resume after a kill, shards merged.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "framework/sweep/sweep_runner.h"
@@ -103,4 +104,34 @@ TEST_CASE("eigen fields cached on disk are reused by a later sweep", "[sweep][cl
   CHECK(read_json(t / "a/summary.json")["hessian_computations"] == 4);
   CHECK(read_json(t / "b/summary.json")["hessian_computations"] == 0);
   CHECK(rows_of(t / "a") == rows_of(t / "b"));
+}
+
+TEST_CASE("a sweep reads image datasets one at a time, and a shard only those it scores", "[sweep][cli]") {
+  test::TempDir t;
+  REQUIRE(test::run_cli("phantom three_stenoses -o " + (t / "gen")).exit_code == 0);
+  std::filesystem::create_directories(t / "data");
+  std::filesystem::create_directories(t / "truth");
+  for (const char* name : {"img_a", "img_b"}) {
+    std::filesystem::copy_file(t / "gen/three_stenoses.mha", t / (std::string("data/") + name + ".mha"));
+    std::filesystem::copy_file(t / "gen/three_stenoses.truth.mha", t / (std::string("truth/") + name + ".mha"));
+  }
+  // img_b is broken: its voxels are cut off after the header.
+  std::string b = test::read_file(t / "data/img_b.mha");
+  test::write_file(t / "data/img_b.mha", b.substr(0, b.find("ElementDataFile")) + "ElementDataFile = LOCAL\n");
+  test::write_file(t / "exp.yaml", "name: lazy\ndatasets:\n  - {image: \"" + (t / "data/img_*.mha") +
+                                       "\", truth: \"{dir}/../truth/{stem}.mha\"}\npipeline: {measure: stenosis_map}\n"
+                                       "scoring: {scorer: regions}\nsweep:\n  axes:\n    - {param: T_blob, values: [0.3, 0.35]}\n");
+  // The first shard's pairs are img_a's: the broken file is never opened.
+  auto first = test::run_cli("--quiet sweep " + (t / "exp.yaml") + " -o " + (t / "s1") + " --shard 1/2");
+  INFO(first.output);
+  CHECK(first.exit_code == 0);
+  CHECK(rows_of(t / "s1").size() == 2);
+  // The second shard reads img_b and stops with one line naming it.
+  auto second = test::run_cli("--quiet sweep " + (t / "exp.yaml") + " -o " + (t / "s2") + " --shard 2/2");
+  CHECK(second.exit_code != 0);
+  CHECK_THAT(second.output, Catch::Contains("img_b.mha"));
+  // The plan names both without reading either.
+  auto plan = test::run_cli("sweep " + (t / "exp.yaml") + " -o " + (t / "p") + " --dry-run");
+  CHECK(plan.exit_code == 0);
+  CHECK_THAT(plan.output, Catch::Contains("img_a") && Catch::Contains("img_b"));
 }
