@@ -15,7 +15,7 @@ Command sweep_command(CLI::App& parent) {
   struct Opts {
     std::string config, out, shard, cache_dir;
     bool dry_run = false, resume = false, emit_slurm = false;
-    size_t shards = 0;
+    size_t shards = 0, jobs = 1;
   };
   auto o = std::make_shared<Opts>();
   app->add_option("experiment", o->config, "Experiment YAML")->required();
@@ -23,6 +23,9 @@ Command sweep_command(CLI::App& parent) {
   app->add_flag("--dry-run", o->dry_run, "Validate and print the plan (datasets x points); run nothing");
   app->add_flag("--resume", o->resume, "Continue an interrupted sweep in the same folder");
   app->add_option("--shard", o->shard, "Run the i-th of N deterministic blocks of the (dataset, point) pairs, i/N");
+  app->add_option("--jobs", o->jobs, "Datasets to run at once (memory holds as many); the outputs are the same for any value")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   app->add_option("--cache-dir", o->cache_dir,
                   "Keep eigen fields on disk here, keyed by input hash, sigma, window and normalisation, so later runs reuse them");
   app->add_flag("--emit-slurm", o->emit_slurm,
@@ -37,7 +40,7 @@ Command sweep_command(CLI::App& parent) {
               fmt::print("wrote {} (run it on the cluster's login node: bash {})\n", submit, submit);
               return 0;
             }
-            SweepOptions opt{o->out, o->resume, Shard::parse(o->shard), o->dry_run};
+            SweepOptions opt{o->out, o->resume, Shard::parse(o->shard), o->dry_run, o->jobs};
             SweepSummary s = run_experiment(ex, opt, o->cache_dir);
             if (!o->dry_run)
               fmt::print("{}: {} rows ({} run now) over {} datasets x {} points, {} Hessian computations, {:.1f} s -> {}\n",

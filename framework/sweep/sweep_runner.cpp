@@ -6,7 +6,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
+#include <atomic>
 #include <map>
+#include <mutex>
+#include <thread>
 #include <set>
 #include <sstream>
 
@@ -101,13 +105,14 @@ SweepSummary run_sweep(const Experiment& ex, const SweepBackend& backend, const 
   SweepSummary summary{points.size(), names.size(), 0, 0, 0, 0};
   const size_t pairs = names.size() * points.size();
   Progress progress("sweep " + ex.name, static_cast<int64_t>(pairs));
-  for (size_t d = 0; d < sources.size(); ++d) {
+  std::mutex mutex;  // guards out, rows and summary
+  auto run_dataset = [&](size_t d) {
     bool wanted = false;
     for (const SweepPoint& p : points)
       wanted = wanted || (opt.shard.contains(d * points.size() + p.index, pairs) && !done.count({d, p.index}));
     if (!wanted) {
       progress.advance(static_cast<int64_t>(points.size()));
-      continue;
+      return;
     }
     const SweepDataset ds = sources[d].load();
     std::shared_ptr<void> cache = backend.make_cache();
@@ -128,12 +133,36 @@ SweepSummary run_sweep(const Experiment& ex, const SweepBackend& backend, const 
         const nlohmann::json metrics = backend.score(map, ds, ex.scoring.plugin, p.scoring);
         for (const auto& [k, v] : metrics.items()) row[k] = v;
       }
+      std::lock_guard lock(mutex);
       out << row.dump() << "\n";
       out.flush();  // a killed run loses at most the row being written
       rows.push_back(std::move(row));
       ++summary.rows_run;
     }
+    std::lock_guard lock(mutex);
     summary.hessian_computations += backend.computations(cache);
+  };
+  const size_t jobs = std::clamp<size_t>(opt.jobs, 1, std::max<size_t>(1, sources.size()));
+  if (jobs == 1) {
+    for (size_t d = 0; d < sources.size(); ++d) run_dataset(d);
+  } else {  // datasets taken in order by `jobs` threads; the first error stops the others
+    std::atomic<size_t> next{0};
+    std::atomic<bool> failed{false};
+    std::exception_ptr error;
+    std::vector<std::thread> workers;
+    for (size_t j = 0; j < jobs; ++j)
+      workers.emplace_back([&] {
+        for (size_t d; !failed && (d = next++) < sources.size();) {
+          try {
+            run_dataset(d);
+          } catch (...) {
+            std::lock_guard lock(mutex);
+            if (!failed.exchange(true)) error = std::current_exception();
+          }
+        }
+      });
+    for (auto& w : workers) w.join();
+    if (error) std::rethrow_exception(error);
   }
   out.close();
   progress.finish();

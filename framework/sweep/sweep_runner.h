@@ -4,8 +4,9 @@
 // (sigma, window) and reused for every threshold (the backend's per-dataset cache);
 // points that differ only in scoring reuse the map. Datasets run one after another,
 // each read when the sweep reaches it and freed after its points, so memory holds one
-// dataset at a time; a dataset none of whose pairs this run does (another shard's, or
-// finished before a resume) is not read at all. Each measure is multi-threaded inside.
+// dataset at a time (or `jobs` at a time, see SweepOptions); a dataset none of whose
+// pairs this run does (another shard's, or finished before a resume) is not read at all.
+// Each measure is multi-threaded inside.
 //
 // Output folder:
 //   results.jsonl  one JSON row per (dataset, point), appended and flushed as it is done
@@ -62,6 +63,9 @@ struct SweepOptions {
   bool resume = false;
   Shard shard;
   bool dry_run = false;
+  // Datasets run at once (each with its own thread; the measures share the TBB pool).
+  // Memory holds this many datasets; the outputs are the same for any value.
+  size_t jobs = 1;
 };
 
 struct SweepSummary {

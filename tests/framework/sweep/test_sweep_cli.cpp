@@ -95,6 +95,18 @@ TEST_CASE("merged shards give the rows and table of a single run", "[sweep][cli]
   CHECK(test::read_file(t / "merged/table.md") == test::read_file(t / "full/table.md"));
 }
 
+TEST_CASE("datasets run two at a time give the outputs of one at a time", "[sweep][cli]") {
+  test::TempDir t;
+  test::write_file(t / "exp.yaml", kExperiment);
+  REQUIRE(test::run_cli("--quiet sweep " + (t / "exp.yaml") + " -o " + (t / "one")).exit_code == 0);
+  auto r = test::run_cli("--quiet sweep " + (t / "exp.yaml") + " -o " + (t / "two") + " --jobs 2");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  CHECK(rows_of(t / "two") == rows_of(t / "one"));
+  CHECK(test::read_file(t / "two/table.md") == test::read_file(t / "one/table.md"));
+  CHECK(read_json(t / "two/summary.json")["hessian_computations"] == 4);
+}
+
 TEST_CASE("eigen fields cached on disk are reused by a later sweep", "[sweep][cli]") {
   test::TempDir t;
   test::write_file(t / "exp.yaml", kExperiment);
@@ -130,6 +142,10 @@ TEST_CASE("a sweep reads image datasets one at a time, and a shard only those it
   auto second = test::run_cli("--quiet sweep " + (t / "exp.yaml") + " -o " + (t / "s2") + " --shard 2/2");
   CHECK(second.exit_code != 0);
   CHECK_THAT(second.output, Catch::Contains("img_b.mha"));
+  // Run two at a time, the broken file's error still stops the sweep with its name.
+  auto both = test::run_cli("--quiet sweep " + (t / "exp.yaml") + " -o " + (t / "j2") + " --jobs 2");
+  CHECK(both.exit_code != 0);
+  CHECK_THAT(both.output, Catch::Contains("img_b.mha"));
   // The plan names both without reading either.
   auto plan = test::run_cli("sweep " + (t / "exp.yaml") + " -o " + (t / "p") + " --dry-run");
   CHECK(plan.exit_code == 0);
