@@ -15,7 +15,9 @@
 #include "framework/util/error.h"
 #include "methods/measures/measure.h"
 #include "phantoms/phantom.h"
+#include "framework/render/paraview_preset.h"
 #include "reports/report.h"
+#include "viewer/viewer_session.h"
 
 namespace fs = std::filesystem;
 
@@ -35,6 +37,24 @@ void write_figure_data(const std::string& dir) {
                    (fs::path(dir) / (d.name + ".map.mha")).string());
     }
   }
+}
+
+// A state of `stenomap view` on the coronary tree with its map (stenosis-based
+// classification, delta = 0.4), written without a window, to open with --state.
+std::string write_view_state(const std::string& data, const std::string& tf, const std::string& path) {
+  viewer::ViewState st;
+  st.title = "coronary_tree, delta 0.4 (view state)";
+  st.panel.volume = fs::absolute(fs::path(data) / "coronary_tree.mha").string();
+  st.panel.map = fs::absolute(fs::path(data) / "coronary_tree.map.mha").string();
+  st.panel.tf = render::read_paraview_preset(tf);
+  st.panel.strategy = "stenosis";
+  st.panel.set = {{"delta", "0.4"}};
+  st.panel.view.camera.azimuth_deg = 30;
+  st.panel.view.camera.elevation_deg = 20;
+  st.panel.view.width = st.panel.view.height = 384;
+  viewer::ViewerSession session(st);
+  session.save(path);
+  return path;
 }
 
 }  // namespace
@@ -62,6 +82,11 @@ Command demo_command(CLI::App& parent) {
               for (const auto& e : fs::directory_iterator(o->figures))
                 if (e.path().extension() == ".yaml") yamls.push_back(e.path());
               std::sort(yamls.begin(), yamls.end());
+              const fs::path tf = fs::path(o->figures).parent_path() / "tf" / "ccta_coronary.json";
+              if (fs::exists(tf)) {
+                yamls.push_back(write_view_state(data, tf.string(), (fs::path(o->dir) / "view_state.yaml").string()));
+                fmt::print("view state: {} (open it with `stenomap view --state {}`)\n", yamls.back().string(), yamls.back().string());
+              }
               for (const auto& y : yamls) {
                 render::FigureRun run;
                 run.data_dir = data;

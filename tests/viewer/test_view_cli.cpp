@@ -216,6 +216,24 @@ TEST_CASE("clicks and drags land on the voxels the slice panes draw there") {
   CHECK((*three.roi)[3] == (*two.roi)[3]);
 }
 
+TEST_CASE("a ParaView preset loaded in the viewer is the TF of the saved state") {
+  test::ViewerData d;
+  render::TransferFunction1D other = test::viewer_tf();
+  other.name = "other";
+  other.opacity = {{100, 0.0f}, {300, 0.5f}};
+  render::write_paraview_preset(other, d.path("other.json"));
+  test::write_file(d.path("load.yaml"), "actions:\n  - set: {tf: other.json}\n  - save_state: s.yaml\n");
+  auto r = test::run_command("cd " + d.dir.path.string() + " && " + with_xvfb() +
+                             " view volume.mha --tf lumen.json --size 96x96 --script load.yaml");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  viewer::ViewState s = viewer::load_view_state(d.path("s.yaml"));
+  CHECK(s.panel.tf.name == "other");
+  REQUIRE(s.panel.tf.opacity.size() == 2);
+  CHECK(s.panel.tf.opacity[1].x == 300);
+  CHECK(s.panel.tf.opacity[1].alpha == 0.5f);
+}
+
 TEST_CASE("script errors stop the viewer with the script's file and line") {
   test::ViewerData d;
   test::write_file(d.path("bad.yaml"), "actions:\n  - wait: 1\n  - brush: {axis: nope, from: 0, to: 1}\n");
