@@ -22,8 +22,8 @@ void refresh(ViewerUi& ui, MprPane& pane, const Rect& r) {
   pane.axes = render::mpr_plane_axes(pane.plane);
   const auto at = s.crosshair();
   auto hl = s.highlight();
-  std::string key = fmt::format("{}|{}|{}|{}|{},{},{}", at[pane.axes.normal_axis], s.state().window, s.state().level,
-                                s.selection_version(), hl[0], hl[1], hl[2]);
+  std::string key = fmt::format("{}|{}|{}|{}|{},{},{}|{}x{}", at[pane.axes.normal_axis], s.state().window, s.state().level,
+                                s.selection_version(), hl[0], hl[1], hl[2], r.w, r.h);
   if (key == pane.key) return;
   render::MprOptions o;
   o.at = at;

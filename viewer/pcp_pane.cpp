@@ -43,7 +43,7 @@ void draw_pcp(ViewerUi& ui) {
   const texture::FeatureTable& t = *s.features();
   const texture::PcpLayout layout = s.pcp_layout(r.w, r.h);
   auto hl = s.highlight();
-  std::string key = fmt::format("{}|{}|{},{},{}", s.pcp_version(), s.selection_version(), hl[0], hl[1], hl[2]);
+  std::string key = fmt::format("{}|{}|{},{},{}|{}x{}", s.pcp_version(), s.selection_version(), hl[0], hl[1], hl[2], r.w, r.h);
   if (key != ui.pcp_key) {
     ui.pcp_axes = texture::pcp_axes(t, layout);
     ui.pcp_frame = texture::pcp_frame(layout, ui.pcp_axes.size());

@@ -33,14 +33,14 @@ void on_glfw_error(int, const char* message) { glfw_error = message ? message : 
 // The GLFW window and its OpenGL 4.5 core context, current on this thread.
 class Window {
  public:
-  Window(int width, int height, const std::string& title) {
+  Window(int width, int height, const std::string& title, bool resizable) {
     glfwSetErrorCallback(on_glfw_error);
     if (!glfwInit())
       throw runtime_error("stenomap view", fmt::format("cannot open the display '{}': {}", std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "", glfw_error));
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
+    glfwWindowHint(GLFW_RESIZABLE, resizable ? GLFW_TRUE : GLFW_FALSE);
     window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
     if (!window_) {
       glfwTerminate();
@@ -320,14 +320,19 @@ int run_viewer(ViewerSession& session, const ViewerOptions& options) {
   require_display();
   const render::ViewSettings& view = session.view();
   Layout layout = make_layout(view.width, view.height);
+  const bool scripted = options.script || !options.screenshot.empty();
+  // A scripted run keeps the state's pane size; interactively the 3D pane follows the window.
   Window window(layout.width, layout.height,
-                "stenomap view - " + std::filesystem::path(session.state().panel.volume).filename().string());
+                "stenomap view - " + std::filesystem::path(session.state().panel.volume).filename().string(), !scripted);
   ImGuiSession imgui(window.get());
   RenderWorker worker(options.backend, [] { glfwPostEmptyEvent(); });
   ViewerUi ui{session, worker, layout};
+  if (!scripted) {
+    const Layout smallest = make_layout(160, 192);
+    glfwSetWindowSizeLimits(window.get(), smallest.width, smallest.height, GLFW_DONT_CARE, GLFW_DONT_CARE);
+  }
   ui.preview_scale = std::max(1, options.preview_scale);
   ui.state_path = options.state_path;
-  const bool scripted = options.script || !options.screenshot.empty();
   const Script no_actions;
   std::optional<ScriptPlayer> player;
   if (scripted) {
@@ -340,8 +345,18 @@ int run_viewer(ViewerSession& session, const ViewerOptions& options) {
   while (!glfwWindowShouldClose(window.get())) {
     if (scripted) glfwPollEvents();
     else glfwWaitEventsTimeout(0.5);
+    if (!scripted) {
+      int ww = 0, wh = 0;
+      glfwGetWindowSize(window.get(), &ww, &wh);
+      if (ww > 0 && wh > 0 && (ww != ui.layout.width || wh != ui.layout.height)) {
+        const auto size = view_size_for_window(ww, wh);
+        session.view().width = size[0];
+        session.view().height = size[1];
+        ui.layout = make_layout(size[0], size[1]);
+      }
+    }
     if (auto frame = worker.take()) {
-      const bool preview = frame->image.width != layout.view3d.w || frame->image.height != layout.view3d.h;
+      const bool preview = frame->image.width != ui.layout.view3d.w || frame->image.height != ui.layout.view3d.h;
       ui.view3d.upload(frame->image, preview);
       ++(preview ? ui.preview_frames : ui.full_frames);
       (preview ? ui.preview_seconds : ui.full_seconds) = frame->seconds;

@@ -24,6 +24,13 @@ Layout make_layout(int w, int h) {
   return l;
 }
 
+std::array<int, 2> view_size_for_window(int width, int height) {
+  // The fixed parts around a pane tall enough for the slice panes' minimum height.
+  const int n = 600;
+  const Layout unit = make_layout(n, n);
+  return {std::max(64, width - (unit.width - n)), std::max(64, height - (unit.height - n))};
+}
+
 Texture::~Texture() {
   if (name_) glDeleteTextures(1, &name_);
 }

@@ -30,6 +30,8 @@ struct Layout {
   Rect controls, view3d, mpr[3], pcp;
 };
 Layout make_layout(int view_width, int view_height);
+// The 3D pane's size for which make_layout fills a window of this size (at least 64 x 64).
+std::array<int, 2> view_size_for_window(int window_width, int window_height);
 
 // An RGB texture of the window's context, replaced in place.
 class Texture {
