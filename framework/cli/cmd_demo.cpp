@@ -82,10 +82,14 @@ Command demo_command(CLI::App& parent) {
               for (const auto& e : fs::directory_iterator(o->figures))
                 if (e.path().extension() == ".yaml") yamls.push_back(e.path());
               std::sort(yamls.begin(), yamls.end());
-              const fs::path tf = fs::path(o->figures).parent_path() / "tf" / "ccta_coronary.json";
+              fs::path figures = fs::path(o->figures);
+              if (!figures.has_filename()) figures = figures.parent_path();  // "experiments/figures/"
+              const fs::path tf = figures.parent_path() / "tf" / "ccta_coronary.json";
               if (fs::exists(tf)) {
                 yamls.push_back(write_view_state(data, tf.string(), (fs::path(o->dir) / "view_state.yaml").string()));
                 fmt::print("view state: {} (open it with `stenomap view --state {}`)\n", yamls.back().string(), yamls.back().string());
+              } else {
+                fmt::print("view state: skipped, no TF preset {}\n", tf.string());
               }
               for (const auto& y : yamls) {
                 render::FigureRun run;

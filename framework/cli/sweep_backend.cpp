@@ -49,18 +49,16 @@ std::string expand(const std::string& pattern, const std::string& image) {
   return out;
 }
 
-// Phantoms are generated when listed (a suite is made as a whole), each handed over once;
-// image files are only globbed here and read when the sweep reaches them.
+// Phantoms are generated when listed (a suite is made as a whole), each held by its own
+// source until the sweep drops it; image files are only globbed here and read when the
+// sweep reaches them.
 std::vector<DatasetSource> list_datasets(const DatasetSpec& spec, int64_t seed) {
   std::vector<DatasetSource> out;
   if (spec.source != "image") {
-    auto phantoms = std::make_shared<std::vector<PhantomDataset>>(generate_phantoms(spec.name, static_cast<uint64_t>(seed)));
-    for (size_t i = 0; i < phantoms->size(); ++i)
-      out.push_back({(*phantoms)[i].name, [phantoms, i] {
-                       PhantomDataset p = std::move((*phantoms)[i]);
-                       (*phantoms)[i] = PhantomDataset{};  // the sweep owns the voxels now
-                       return SweepDataset{p.name, p.image, p.truth, p.segments, p.meta};
-                     }});
+    for (PhantomDataset& generated : generate_phantoms(spec.name, static_cast<uint64_t>(seed))) {
+      auto p = std::make_shared<PhantomDataset>(std::move(generated));
+      out.push_back({p->name, [p] { return SweepDataset{p->name, p->image, p->truth, p->segments, p->meta}; }});
+    }
     return out;
   }
   for (const auto& image : glob_files(spec.name)) {

@@ -106,6 +106,7 @@ SweepSummary run_sweep(const Experiment& ex, const SweepBackend& backend, const 
   const size_t pairs = names.size() * points.size();
   Progress progress("sweep " + ex.name, static_cast<int64_t>(pairs));
   std::mutex mutex;  // guards out, rows and summary
+  std::atomic<bool> failed{false};
   auto run_dataset = [&](size_t d) {
     bool wanted = false;
     for (const SweepPoint& p : points)
@@ -119,6 +120,7 @@ SweepSummary run_sweep(const Experiment& ex, const SweepBackend& backend, const 
     std::string last_key;
     Volume<float> map;
     for (const SweepPoint& p : points) {
+      if (failed) return;  // another dataset failed: stop between points
       const size_t pair = d * points.size() + p.index;
       progress.advance();
       if (!opt.shard.contains(pair, pairs) || done.count({d, p.index})) continue;
@@ -142,27 +144,36 @@ SweepSummary run_sweep(const Experiment& ex, const SweepBackend& backend, const 
     std::lock_guard lock(mutex);
     summary.hessian_computations += backend.computations(cache);
   };
+  // Each dataset's source is dropped once done or skipped, which frees what it holds.
+  auto run_and_release = [&](size_t d) {
+    run_dataset(d);
+    sources[d] = DatasetSource{};
+  };
   const size_t jobs = std::clamp<size_t>(opt.jobs, 1, std::max<size_t>(1, sources.size()));
   if (jobs == 1) {
-    for (size_t d = 0; d < sources.size(); ++d) run_dataset(d);
-  } else {  // datasets taken in order by `jobs` threads; the first error stops the others
+    for (size_t d = 0; d < sources.size(); ++d) run_and_release(d);
+  } else {
+    // Datasets are taken in order by `jobs` threads. A failure stops the others between
+    // points, and the error reported is that of the first failing dataset in order, as
+    // one job would report it.
     std::atomic<size_t> next{0};
-    std::atomic<bool> failed{false};
-    std::exception_ptr error;
-    std::vector<std::thread> workers;
-    for (size_t j = 0; j < jobs; ++j)
-      workers.emplace_back([&] {
-        for (size_t d; !failed && (d = next++) < sources.size();) {
-          try {
-            run_dataset(d);
-          } catch (...) {
-            std::lock_guard lock(mutex);
-            if (!failed.exchange(true)) error = std::current_exception();
+    std::map<size_t, std::exception_ptr> errors;
+    {
+      std::vector<std::jthread> workers;
+      for (size_t j = 0; j < jobs; ++j)
+        workers.emplace_back([&] {
+          for (size_t d; !failed && (d = next++) < sources.size();) {
+            try {
+              run_and_release(d);
+            } catch (...) {
+              std::lock_guard lock(mutex);
+              errors.emplace(d, std::current_exception());
+              failed = true;
+            }
           }
-        }
-      });
-    for (auto& w : workers) w.join();
-    if (error) std::rethrow_exception(error);
+        });
+    }  // joined here, also when starting a thread throws
+    if (!errors.empty()) std::rethrow_exception(errors.begin()->second);
   }
   out.close();
   progress.finish();

@@ -80,6 +80,13 @@ TEST_CASE("the view is set in the patient frame: a flipped direction maps the vi
   CHECK(f.forward[1] == Approx(-1));  // looking along the patient's +y is along the index's -y
   CHECK(f.right[0] == Approx(-1));
   CHECK(f.up[2] == Approx(1));
+  // a rotation with a mirror (det -1, not symmetric): index x is the patient's +y,
+  // index y the patient's -x, index z the patient's -z; D^T, not D, gives these
+  g.direction = {0, -1, 0, 1, 0, 0, 0, 0, -1};
+  f = ray_frame(Camera{}, g, 100, 100);
+  CHECK(f.forward[0] == Approx(1));
+  CHECK(f.right[1] == Approx(-1));
+  CHECK(f.up[2] == Approx(-1));
   g.direction = {1, 0.5, 0, 0, 1, 0, 0, 0, 1};  // not orthonormal: taken as the identity
   CHECK(ray_frame(Camera{}, g, 100, 100).forward[1] == Approx(1));
 }

@@ -191,6 +191,16 @@ TEST_CASE("an image stored flipped renders as the same patient, on both backends
   for (int64_t z = 0; z < 28; ++z)
     for (int64_t y = 0; y < 24; ++y)
       for (int64_t x = 0; x < 32; ++x) flipped(31 - x, y, 27 - z) = plain(x, y, z);
+  // The same patient stored with a mirroring rotation (det -1, not symmetric): index a runs
+  // along the patient's +y, b along -x, c along -z.
+  Geometry rg;
+  rg.size = {24, 32, 28};
+  rg.spacing = {0.6, 0.5, 0.7};
+  rg.direction = {0, -1, 0, 1, 0, 0, 0, 0, -1};
+  Volume<float> rotated(rg);
+  for (int64_t c = 0; c < 28; ++c)
+    for (int64_t b = 0; b < 32; ++b)
+      for (int64_t a = 0; a < 24; ++a) rotated(a, b, c) = plain(31 - b, a, 27 - c);
   for (Backend b : {Backend::Cpu, Backend::Gl}) {
     INFO("backend " << to_string(b));
     ViewSettings view = small_view(30, 20);
@@ -198,11 +208,13 @@ TEST_CASE("an image stored flipped renders as the same patient, on both backends
       RenderScene scene{v, lumen_tf(), std::make_shared<test::PlainStrategy>()};
       return render_with(b, scene, view);
     };
-    Image a = render(plain), c = render(flipped);
-    ImageDifference same = compare(a, c, 8);
-    INFO("plain against flipped: " << same.describe());
+    Image a = render(plain), c = render(flipped), r = render(rotated);
+    ImageDifference same = compare(a, c, 8), also = compare(a, r, 8);
+    INFO("plain against flipped: " << same.describe() << "; against rotated: " << also.describe());
     CHECK(same.mean_abs <= 1.0 / 255);
     CHECK(same.share_above <= 0.005);
+    CHECK(also.mean_abs <= 1.0 / 255);
+    CHECK(also.share_above <= 0.005);
     // and the test can fail: without its direction the flipped image is another view
     Volume<float> wrong = flipped;
     wrong.geometry().direction = {1, 0, 0, 0, 1, 0, 0, 0, 1};
