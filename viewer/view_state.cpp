@@ -7,6 +7,7 @@
 
 #include "framework/util/atomic_file.h"
 #include "framework/util/error.h"
+#include "framework/util/provenance.h"
 
 namespace stenomap::viewer {
 namespace {
@@ -89,7 +90,9 @@ ViewState load_view_state(const std::string& path) {
 
 std::string view_state_yaml(const ViewState& s) {
   YAML::Emitter out;
-  out << YAML::Comment("stenomap view state: `stenomap figure` renders its 3D pane, `stenomap view --state` reopens it");
+  out << YAML::Comment(fmt::format("stenomap view state (stenomap {}): `stenomap figure` renders its 3D pane, "
+                                   "`stenomap view --state` reopens it",
+                                   code_version()));
   out << YAML::BeginMap;
   if (!s.title.empty()) out << YAML::Key << "title" << YAML::Value << s.title;
   out << YAML::Key << "panel_size" << YAML::Value << YAML::Flow << std::vector<int>{s.panel.view.width, s.panel.view.height};
