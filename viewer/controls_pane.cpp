@@ -6,6 +6,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <filesystem>
 
 #include "viewer/viewer_ui.h"
 
@@ -194,6 +195,21 @@ void draw_controls(ViewerUi& ui) {
         ui.report(e.what(), true);
       }
     }
+    // The 3D pane as shown, beside the state: <stem>.png (`stenomap figure` makes the same image).
+    const bool final_image = ui.shown_key == ui.full_key() && !ui.last_full.rgb.empty();
+    if (!final_image) ImGui::BeginDisabled();
+    if (ImGui::Button("save image")) {
+      std::filesystem::path png = std::filesystem::path(ui.state_path).replace_extension(".png");
+      try {
+        render::write_png(ui.last_full, png.string());
+        ui.report("saved " + png.string(), false);
+      } catch (const std::exception& e) {
+        ui.report(e.what(), true);
+      }
+    }
+    if (!final_image) ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::TextDisabled("the 3D view, beside the state");
   }
   ImGui::PopItemWidth();
   ImGui::End();

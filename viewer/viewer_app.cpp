@@ -359,6 +359,7 @@ int run_viewer(ViewerSession& session, const ViewerOptions& options) {
       const bool preview = frame->image.width != ui.layout.view3d.w || frame->image.height != ui.layout.view3d.h;
       ui.view3d.upload(frame->image, preview);
       ++(preview ? ui.preview_frames : ui.full_frames);
+      if (!preview) ui.last_full = frame->image;
       (preview ? ui.preview_seconds : ui.full_seconds) = frame->seconds;
       ui.shown_key = frame->key;
       ui.last_frame_seconds = frame->seconds;

@@ -84,6 +84,7 @@ struct ViewerUi {
   std::string shown_key, requested_key;
   double last_frame_seconds = 0;
   size_t preview_frames = 0, full_frames = 0;  // shown so far
+  render::Image last_full;                      // the last full-resolution frame shown
   double preview_seconds = 0, full_seconds = 0;  // render time of the last of each
   bool dragging_3d = false, hover_mpr = false;
 
