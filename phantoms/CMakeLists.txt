@@ -15,7 +15,7 @@ configure_file(embedded_suites.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_suite
 # The geometry, sampling and spec code (no registrations).
 add_library(stenomap_phantom_core STATIC
   scene.cpp centreline.cpp tube_model.cpp scene_sampler.cpp imaging.cpp rasterizer.cpp dataset_meta.cpp
-  coronary_anatomy.cpp yaml_reader.cpp spec.cpp builtin_params.cpp phantom.cpp
+  coronary_anatomy.cpp yaml_reader.cpp spec.cpp builtin_params.cpp phantom.cpp suite_sources.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_suites.cpp)
 target_include_directories(stenomap_phantom_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stenomap_phantom_core PUBLIC stenomap_io stenomap_config Eigen3::Eigen TBB::tbb PRIVATE yaml-cpp)

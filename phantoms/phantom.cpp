@@ -11,15 +11,24 @@
 #include "framework/util/results.h"
 #include "phantoms/rasterizer.h"
 #include "phantoms/spec.h"
+#include "phantoms/suite_sources.h"
 
 namespace stenomap {
 
-std::vector<PhantomDataset> generate_phantoms(const std::string& name_or_spec, uint64_t seed,
-                                              const std::vector<std::string>& assignments) {
+std::vector<PhantomSource> list_phantoms(const std::string& name_or_spec, uint64_t seed,
+                                         const std::vector<std::string>& assignments) {
   const Registry& reg = Registry::instance();
-  if (reg.find(PluginKind::Phantom, name_or_spec)) {
+  std::vector<PhantomSource> out;
+  if (const phantoms::EmbeddedSuite* suite = phantoms::find_embedded_suite(name_or_spec)) {
+    return phantoms::suite_sources(*suite, reg.resolve(PluginKind::Phantom, name_or_spec, assignments), seed);
+  }
+  if (reg.find(PluginKind::Phantom, name_or_spec)) {  // a built-in: made now (one small dataset)
     const ParamSet params = reg.resolve(PluginKind::Phantom, name_or_spec, assignments);
-    return reg.factory<PhantomFactory>(PluginKind::Phantom, name_or_spec)(params, seed);
+    for (PhantomDataset& d : reg.factory<PhantomFactory>(PluginKind::Phantom, name_or_spec)(params, seed)) {
+      auto made = std::make_shared<PhantomDataset>(std::move(d));
+      out.push_back({made->name, [made] { return *made; }});
+    }
+    return out;
   }
   const std::string ext = full_extension(name_or_spec);
   if (ext != ".yaml" && ext != ".yml" && !std::filesystem::exists(name_or_spec)) {
@@ -29,8 +38,17 @@ std::vector<PhantomDataset> generate_phantoms(const std::string& name_or_spec, u
   }
   if (!assignments.empty())
     throw usage_error(name_or_spec, "--set applies to built-in phantoms and suites; a spec file states its values itself");
+  for (auto& scene : phantoms::load_spec(name_or_spec, seed)) {
+    auto s = std::make_shared<phantoms::Scene>(std::move(scene));
+    out.push_back({s->name, [s, seed] { return phantoms::rasterize_scene(*s, seed); }});
+  }
+  return out;
+}
+
+std::vector<PhantomDataset> generate_phantoms(const std::string& name_or_spec, uint64_t seed,
+                                              const std::vector<std::string>& assignments) {
   std::vector<PhantomDataset> out;
-  for (const auto& scene : phantoms::load_spec(name_or_spec, seed)) out.push_back(phantoms::rasterize_scene(scene, seed));
+  for (const PhantomSource& s : list_phantoms(name_or_spec, seed, assignments)) out.push_back(s.generate());
   return out;
 }
 

@@ -35,6 +35,17 @@ using PhantomFactory = std::function<std::vector<PhantomDataset>(const ParamSet&
 std::vector<PhantomDataset> generate_phantoms(const std::string& name_or_spec, uint64_t seed,
                                               const std::vector<std::string>& assignments = {});
 
+// The same datasets, each made when its source is called: suites and spec files are only
+// parsed here (names known, no voxels), so a sweep holds one dataset at a time and a
+// job script can count them cheaply; a built-in is made here. A source gives the same
+// voxels as generate_phantoms, byte for byte.
+struct PhantomSource {
+  std::string name;
+  std::function<PhantomDataset()> generate;
+};
+std::vector<PhantomSource> list_phantoms(const std::string& name_or_spec, uint64_t seed,
+                                         const std::vector<std::string>& assignments = {});
+
 // Registered built-ins and suites, sorted.
 std::vector<std::string> phantom_names();
 

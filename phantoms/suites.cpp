@@ -8,6 +8,7 @@
 #include "phantoms/phantom.h"
 #include "phantoms/rasterizer.h"
 #include "phantoms/spec.h"
+#include "phantoms/suite_sources.h"
 
 namespace stenomap::phantoms {
 
@@ -23,27 +24,14 @@ const ParamSchema kSuiteParams{
     float_param("noise_scale", 1, 0, 4, "", "multiplies every dataset's noise standard deviation"),
     string_param("only", "", "generate only the dataset of this name (empty: all)")};
 
-std::vector<PhantomDataset> generate_suite(const EmbeddedSuite& suite, const ParamSet& p, uint64_t seed) {
-  std::vector<Scene> scenes = parse_spec(suite.text, suite.file, seed);
-  const std::string& only = p.get_string("only");
-  std::vector<PhantomDataset> out;
-  for (Scene& s : scenes) {
-    if (!only.empty() && s.name != only) continue;
-    s.imaging.noise_hu *= p.get_float("noise_scale");
-    out.push_back(rasterize_scene(s, seed));
-  }
-  if (out.empty()) {
-    std::vector<std::string> names;
-    for (const auto& s : scenes) names.push_back(s.name);
-    throw usage_error("--set only", fmt::format("suite {} has no dataset '{}' (it has {})", suite.name, only, fmt::join(names, ", ")));
-  }
-  return out;
-}
-
 [[maybe_unused]] const bool kSuitesRegistered = [] {
   for (const EmbeddedSuite& suite : embedded_suites())
     Registry::instance().add(PluginInfo{PluginKind::Phantom, suite.name, first_comment(suite.text), kSuiteParams},
-                             PhantomFactory([&suite](const ParamSet& p, uint64_t seed) { return generate_suite(suite, p, seed); }));
+                             PhantomFactory([&suite](const ParamSet& p, uint64_t seed) {
+                               std::vector<PhantomDataset> out;
+                               for (const PhantomSource& s : suite_sources(suite, p, seed)) out.push_back(s.generate());
+                               return out;
+                             }));
   return true;
 }();
 

@@ -49,16 +49,16 @@ std::string expand(const std::string& pattern, const std::string& image) {
   return out;
 }
 
-// Phantoms are generated when listed (a suite is made as a whole), each held by its own
-// source until the sweep drops it; image files are only globbed here and read when the
-// sweep reaches them.
+// Only listed here: a suite's or spec's phantoms are rasterized, and image files read,
+// when the sweep reaches them.
 std::vector<DatasetSource> list_datasets(const DatasetSpec& spec, int64_t seed) {
   std::vector<DatasetSource> out;
   if (spec.source != "image") {
-    for (PhantomDataset& generated : generate_phantoms(spec.name, static_cast<uint64_t>(seed))) {
-      auto p = std::make_shared<PhantomDataset>(std::move(generated));
-      out.push_back({p->name, [p] { return SweepDataset{p->name, p->image, p->truth, p->segments, p->meta}; }});
-    }
+    for (PhantomSource& p : list_phantoms(spec.name, static_cast<uint64_t>(seed)))
+      out.push_back({p.name, [generate = std::move(p.generate)] {
+                       PhantomDataset d = generate();
+                       return SweepDataset{d.name, d.image, d.truth, d.segments, d.meta};
+                     }});
     return out;
   }
   for (const auto& image : glob_files(spec.name)) {

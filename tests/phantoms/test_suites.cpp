@@ -105,3 +105,20 @@ TEST_CASE("the spec examples of docs/phantoms.md are valid specs", "[phantoms][s
   }
   CHECK(examples == 2);
 }
+
+TEST_CASE("a suite lists its datasets without making them, and each source makes the same voxels", "[phantoms][suites]") {
+  std::vector<PhantomSource> sources = list_phantoms("eval10", 3);
+  REQUIRE(sources.size() == 10);
+  const std::vector<PhantomDataset> all = generate_phantoms("eval10", 3);
+  // any one, alone and out of order, equals its place in the whole suite
+  for (size_t i : {size_t(7), size_t(2)}) {
+    CHECK(sources[i].name == all[i].name);
+    PhantomDataset one = sources[i].generate();
+    REQUIRE(one.image.voxels() == all[i].image.voxels());
+    CHECK(std::equal(one.image.begin(), one.image.end(), all[i].image.begin()));
+    CHECK(std::equal(one.truth.begin(), one.truth.end(), all[i].truth.begin()));
+    CHECK(one.meta == all[i].meta);
+  }
+  CHECK(list_phantoms("eval10", 3, {"only=" + all[4].name}).size() == 1);
+  CHECK_THROWS_WITH(list_phantoms("eval11", 3), Catch::Contains("did you mean 'eval10'"));
+}
