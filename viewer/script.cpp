@@ -14,13 +14,6 @@ namespace {
 const std::vector<std::string> kPanes{"3d", "axial", "coronal", "sagittal", "pcp"};
 const std::vector<std::string> kButtons{"left", "right", "middle"};
 
-std::string value_text(const YAML::Node& n) {
-  if (!n.IsSequence()) return n.as<std::string>();
-  std::string s;
-  for (const auto& e : n) s += (s.empty() ? "" : ",") + e.as<std::string>();
-  return s;
-}
-
 std::array<double, 2> pair_of(const render::FigureReader& r, const YAML::Node& n, const std::string& key) {
   if (!n[key]) r.fail(n, key, "missing");
   auto v = r.numbers(n, key, {}, 2);
@@ -74,7 +67,7 @@ Script load_script(const std::string& path) {
     switch (a.kind) {
       case K::Set:
         if (!body.IsMap() || body.size() == 0) r.fail(body, "set", "expected a map of key: value");
-        for (const auto& kv : body) a.set.emplace_back(kv.first.as<std::string>(), value_text(kv.second));
+        for (const auto& kv : body) a.set.emplace_back(kv.first.as<std::string>(), render::parameter_text(kv.second));
         break;
       case K::Drag:
         r.keys(body, "drag", {"pane", "from", "to", "button"});

@@ -21,10 +21,7 @@ constexpr int kBins = 128;
 void prepare(ViewerUi& ui) {
   if (!ui.histogram.empty()) return;
   const Volume<float>& v = ui.session.intensity();
-  std::vector<float> sample;
-  const size_t stride = std::max<size_t>(1, v.voxels() / 1000000);
-  for (size_t i = 0; i < v.voxels(); i += stride) sample.push_back(v[i]);
-  std::sort(sample.begin(), sample.end());
+  const std::vector<float> sample = sorted_sample(v);
   double lo = sample[size_t(0.005 * (sample.size() - 1))], hi = sample[size_t(0.995 * (sample.size() - 1))];
   auto tf = ui.session.state().panel.tf.range();
   lo = std::min(lo, tf[0]);

@@ -20,10 +20,7 @@ std::array<int64_t, 3> clamp_voxel(const Geometry& g, std::array<int64_t, 3> v) 
 
 // A ramp from the median to the 99.5th percentile, dark red to white, when no TF is given.
 render::TransferFunction1D default_tf(const Volume<float>& v) {
-  std::vector<float> sample;
-  const size_t stride = std::max<size_t>(1, v.voxels() / 1000000);
-  for (size_t i = 0; i < v.voxels(); i += stride) sample.push_back(v[i]);
-  std::sort(sample.begin(), sample.end());
+  const std::vector<float> sample = sorted_sample(v);
   double lo = sample[sample.size() / 2], hi = sample[size_t(0.995 * double(sample.size() - 1))];
   if (!(hi > lo)) hi = lo + 1;
   render::TransferFunction1D tf;
@@ -34,6 +31,14 @@ render::TransferFunction1D default_tf(const Volume<float>& v) {
 }
 
 }  // namespace
+
+std::vector<float> sorted_sample(const Volume<float>& v) {
+  std::vector<float> sample;
+  const size_t stride = std::max<size_t>(1, v.voxels() / 1000000);
+  for (size_t i = 0; i < v.voxels(); i += stride) sample.push_back(v[i]);
+  std::sort(sample.begin(), sample.end());
+  return sample;
+}
 
 ViewerSession::ViewerSession(ViewState state) : state_(std::move(state)) {
   const render::RenderPanel& p = state_.panel;
@@ -109,7 +114,6 @@ void ViewerSession::set_strategy(const std::string& name) {
   inputs.selection = selection_;
   render::make_strategy(name, assignments, inputs);  // throws when it cannot be built
   resolve_strategy_parameters(name, assignments);
-  ++scene_version_;
 }
 
 void ViewerSession::set_parameter(const std::string& key, const std::string& text) {

@@ -22,6 +22,9 @@
 
 namespace stenomap::viewer {
 
+// Up to a million of the volume's values, evenly strided, sorted (for percentiles).
+std::vector<float> sorted_sample(const Volume<float>& v);
+
 class ViewerSession {
  public:
   // Reads the volume, the map, the feature table and a selection named by the state;

@@ -23,15 +23,6 @@ struct RenderOptions {
   float step = 0.5f;
 };
 
-std::array<int, 2> parse_size(const std::string& text) {
-  int w = 0, h = 0;
-  char x = 0, rest = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') || w < 8 || h < 8 ||
-      w > 8192 || h > 8192)
-    throw usage_error("--size", fmt::format("expected WxH with 8..8192 pixels each, found '{}'", text));
-  return {w, h};
-}
-
 render::Rgb parse_color(const std::string& text) {
   float r, g, b;
   char rest = 0;
@@ -42,7 +33,7 @@ render::Rgb parse_color(const std::string& text) {
 
 int run_render(const RenderOptions& o) {
   using namespace render;
-  auto size = parse_size(o.size);
+  auto size = parse_image_size(o.size, 8, 8192);
   ViewSettings view;
   view.width = size[0];
   view.height = size[1];
@@ -81,6 +72,15 @@ int run_render(const RenderOptions& o) {
 }
 
 }  // namespace
+
+std::array<int, 2> parse_image_size(const std::string& text, int lo, int hi) {
+  int w = 0, h = 0;
+  char x = 0, rest = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') || w < lo || h < lo ||
+      w > hi || h > hi)
+    throw usage_error("--size", fmt::format("expected WxH with {}..{} pixels each, found '{}'", lo, hi, text));
+  return {w, h};
+}
 
 Command render_command(CLI::App& parent) {
   auto* app = parent.add_subcommand("render", "Ray-cast a volume with a 1-D TF and a classification strategy to a PNG");

@@ -33,13 +33,9 @@ int run_view(const ViewOptions& o) {
   if (!o.tf.empty()) state.panel.tf = render::read_paraview_preset(o.tf);
   if (!o.backend.empty()) state.backend = render::to_string(render::parse_backend(o.backend));
   if (!o.size.empty()) {
-    int w = 0, h = 0;
-    char x = 0, rest = 0;
-    if (std::sscanf(o.size.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') || w < 64 || h < 64 ||
-        w > 2048 || h > 2048)
-      throw usage_error("--size", fmt::format("expected WxH with 64..2048 pixels each, found '{}'", o.size));
-    state.panel.view.width = w;
-    state.panel.view.height = h;
+    const auto size = parse_image_size(o.size, 64, 2048);
+    state.panel.view.width = size[0];
+    state.panel.view.height = size[1];
   }
   if (!o.camera.empty()) {
     render::Camera c = render::Camera::parse(o.camera, "--camera");

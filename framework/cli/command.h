@@ -49,6 +49,8 @@ inline CLI::App* bench_group(CLI::App& parent) {
 
 // "NxNxN" (each >= 8) from a --size option; a usage error otherwise.
 std::array<int64_t, 3> parse_volume_size(const std::string& text);
+// "WxH" of an image, each in [lo, hi] pixels, from a --size option; a usage error otherwise.
+std::array<int, 2> parse_image_size(const std::string& text, int lo, int hi);
 
 // Every subcommand's --help ends with an example.
 inline void set_example(CLI::App* app, const std::string& example) { app->footer("Example:\n  " + example); }

@@ -17,14 +17,6 @@ std::string resolve(const std::string& base, const std::string& path) {
   return fs::path(path).is_absolute() ? path : (fs::path(base) / path).lexically_normal().string();
 }
 
-// A parameter value as `--set` text: scalars as written, lists joined with commas.
-std::string scalar_text(const YAML::Node& n) {
-  if (!n.IsSequence()) return n.as<std::string>();
-  std::string s;
-  for (const auto& e : n) s += (s.empty() ? "" : ",") + e.as<std::string>();
-  return s;
-}
-
 Rgb rgb_of(const std::vector<double>& v) { return {float(v[0]), float(v[1]), float(v[2])}; }
 
 // tf: {name, colors: [[x, r, g, b], ...], opacity: [[x, alpha], ...]}
@@ -91,6 +83,13 @@ std::vector<double> FigureReader::numbers(const YAML::Node& n, const std::string
   return v;
 }
 
+std::string parameter_text(const YAML::Node& n) {
+  if (!n.IsSequence()) return n.as<std::string>();
+  std::string s;
+  for (const auto& e : n) s += (s.empty() ? "" : ",") + e.as<std::string>();
+  return s;
+}
+
 std::vector<std::string> RenderPanel::assignments() const {
   std::vector<std::string> out;
   for (const auto& [k, v] : set) out.push_back(k + "=" + v);
@@ -116,7 +115,7 @@ RenderPanel read_render_panel(const FigureReader& r, const YAML::Node& p, const 
   panel.strategy = r.scalar<std::string>(p, "strategy", "tf1d", "a strategy name");
   if (p["set"]) {
     if (!p["set"].IsMap()) r.fail(p["set"], "set", "expected a map of parameter: value");
-    for (const auto& kv : p["set"]) panel.set.emplace_back(kv.first.as<std::string>(), scalar_text(kv.second));
+    for (const auto& kv : p["set"]) panel.set.emplace_back(kv.first.as<std::string>(), parameter_text(kv.second));
   }
   ViewSettings& view = panel.view;
   view.width = size[0];

@@ -68,6 +68,9 @@ struct RenderPanel {
   std::vector<std::string> assignments() const;  // "key=value"
 };
 
+// A YAML parameter value as `--set` text: scalars as written, lists joined with commas.
+std::string parameter_text(const YAML::Node& n);
+
 // The keys a render panel may have (besides caption and kind).
 const std::vector<std::string>& render_panel_keys();
 

@@ -15,14 +15,8 @@ namespace {
 
 std::string with_xvfb() { return std::string(STENOMAP_SOURCE_DIR) + "/tests/viewer/with_xvfb.sh " + STENOMAP_BIN; }
 
-render::Image crop(const render::Image& image, int x, int y, int w, int h) {
-  REQUIRE(x + w <= image.width);
-  REQUIRE(y + h <= image.height);
-  render::Image out(w, h);
-  for (int j = 0; j < h; ++j)
-    for (int i = 0; i < w; ++i) std::memcpy(out.pixel(i, j), image.pixel(x + i, y + j), 3);
-  return out;
-}
+using test::crop;
+using test::green_pixels;
 
 // The 3D pane of a screenshot, from the rectangle in its .json.
 render::Image view_pane(const std::string& png) {
@@ -48,13 +42,6 @@ void require_same_image(const render::Image& a, const render::Image& b) {
   INFO(d.describe());
   CHECK(d.mean_abs <= 2.0 / 255);
   CHECK(d.share_above <= 0.01);
-}
-
-size_t green_pixels(const render::Image& a) {
-  size_t n = 0;
-  for (int y = 0; y < a.height; ++y)
-    for (int x = 0; x < a.width; ++x) n += a.pixel(x, y)[1] > 2 * a.pixel(x, y)[0] + 20;
-  return n;
 }
 
 }  // namespace

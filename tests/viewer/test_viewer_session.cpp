@@ -34,13 +34,8 @@ std::string param(const ViewerSession& s, const std::string& key) {
   return "";
 }
 
-// The 3D panel of a one-panel figure without a title: at x = 8, y = 0.
-render::Image crop(const render::Image& figure, int x, int y, int w, int h) {
-  render::Image out(w, h);
-  for (int j = 0; j < h; ++j)
-    for (int i = 0; i < w; ++i) std::memcpy(out.pixel(i, j), figure.pixel(x + i, y + j), 3);
-  return out;
-}
+using test::crop;
+using test::green_pixels;
 
 render::Image render_session(const ViewerSession& s) {
   auto r = render::make_renderer(render::Backend::Cpu);
@@ -131,10 +126,7 @@ TEST_CASE("stenomap figure renders a saved state as the session's scene, pixel f
     render::Image a = render_session(s), b = figure_of(s, "multidim");
     CHECK(render::compare(a, b).max_abs == 0);
     // the selection shows: green pixels where the brushed slab is in view
-    size_t green = 0;
-    for (int y = 0; y < a.height; ++y)
-      for (int x = 0; x < a.width; ++x) green += a.pixel(x, y)[1] > 2 * a.pixel(x, y)[0] + 20;
-    CHECK(green > 20);
+    CHECK(green_pixels(a) > 20);
   }
 }
 

@@ -1,9 +1,13 @@
 #pragma once
 // A data folder for the viewer tests: the three-tube scene, its stenosis map, a TF
 // preset and a feature table over the lumen voxels with columns intensity, z and map.
+#include <catch2/catch.hpp>
+
+#include <cstring>
 #include <filesystem>
 
 #include "framework/io/image_io.h"
+#include "framework/render/image.h"
 #include "framework/render/paraview_preset.h"
 #include "framework/render/tube_scene.h"
 #include "methods/texture/feature_table.h"
@@ -17,6 +21,24 @@ inline render::TransferFunction1D viewer_tf() {
   tf.colors = {{150, 0.9f, 0.15f, 0.1f}, {400, 1.0f, 0.95f, 0.9f}};
   tf.opacity = {{150, 0.0f}, {250, 0.3f}, {400, 0.8f}};
   return tf;
+}
+
+// The w x h block of `image` at (x, y).
+inline render::Image crop(const render::Image& image, int x, int y, int w, int h) {
+  REQUIRE(x + w <= image.width);
+  REQUIRE(y + h <= image.height);
+  render::Image out(w, h);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) std::memcpy(out.pixel(i, j), image.pixel(x + i, y + j), 3);
+  return out;
+}
+
+// Pixels clearly green (the test's highlight colour).
+inline size_t green_pixels(const render::Image& a) {
+  size_t n = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) n += a.pixel(x, y)[1] > 2 * a.pixel(x, y)[0] + 20;
+  return n;
 }
 
 struct ViewerData {
