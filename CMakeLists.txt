@@ -59,6 +59,7 @@ add_custom_target(stenomap_version_file
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/code_version.cpp
   COMMENT "" VERBATIM)
 
+include(cmake/layers.cmake)
 include(cmake/plugins.cmake)
 
 # Each library folder appends its CLI-facing targets to the global property
@@ -69,7 +70,7 @@ add_subdirectory(phantoms)
 add_subdirectory(eval)
 add_subdirectory(reports)
 add_subdirectory(viewer)
-add_subdirectory(framework/cli)
+add_subdirectory(app)
 
 enable_testing()
 add_subdirectory(tests)

@@ -3,5 +3,4 @@
 # (a static archive would drop the unreferenced registration objects).
 function(stenomap_plugin_library name)
   add_library(${name} OBJECT ${ARGN})
-  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
 endfunction()

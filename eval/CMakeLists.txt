@@ -1,9 +1,9 @@
 # eval/: scoring of maps against truth. Includes framework/ only: never methods/ (it
 # judges maps without knowing what made them) nor phantoms/ (it reads label volumes).
+stenomap_layer(eval framework)
 add_library(stenomap_eval STATIC
   connectivity.cpp run_labelling.cpp physical_ball.cpp detection.cpp region_truth.cpp region_score.cpp
   grid_check.cpp segment_grades.cpp segment_score.cpp froc.cpp input_files.cpp)
-target_include_directories(stenomap_eval PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stenomap_eval PUBLIC stenomap_io stenomap_registry)
 
 # The scorer plugins (`regions`, `segments`); an OBJECT library so the registrations link.

@@ -1,11 +1,12 @@
 # framework/: the core every other folder builds on. It includes none of them.
+stenomap_layer(framework)
 configure_file(util/library_versions.h.in ${CMAKE_BINARY_DIR}/generated/framework/util/library_versions.h @ONLY)
 
 add_library(stenomap_util STATIC
   util/atomic_file.cpp util/progress.cpp util/provenance.cpp util/results.cpp
   ${CMAKE_BINARY_DIR}/generated/code_version.cpp)
 add_dependencies(stenomap_util stenomap_version_file)
-target_include_directories(stenomap_util PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(stenomap_util PUBLIC ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(stenomap_util PUBLIC fmt::fmt nlohmann_json::nlohmann_json TBB::tbb
   PRIVATE Eigen3::Eigen yaml-cpp stenomap_opencv)
 

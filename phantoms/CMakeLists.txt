@@ -1,4 +1,5 @@
 # phantoms/: synthetic CCTA-like data with ground truth. Includes framework/ only.
+stenomap_layer(phantoms framework)
 
 # The suite specs are compiled in; editing one re-runs the configure step.
 file(GLOB suite_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/suites/*.yaml)
@@ -17,7 +18,6 @@ add_library(stenomap_phantom_core STATIC
   scene.cpp centreline.cpp tube_model.cpp scene_sampler.cpp imaging.cpp rasterizer.cpp dataset_meta.cpp
   coronary_anatomy.cpp yaml_reader.cpp spec.cpp builtin_params.cpp phantom.cpp suite_sources.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_suites.cpp)
-target_include_directories(stenomap_phantom_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stenomap_phantom_core PUBLIC stenomap_io stenomap_config Eigen3::Eigen TBB::tbb PRIVATE yaml-cpp)
 
 # The registered built-ins and suites.

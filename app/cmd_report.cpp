@@ -1,0 +1,26 @@
+// stenomap report <dir>: report.html and report.md of a sweep folder.
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "app/command.h"
+#include "reports/report.h"
+
+namespace stenomap::cli {
+
+Command report_command(CLI::App& parent) {
+  auto* app = parent.add_subcommand(
+      "report", "Write report.html (self-contained) and report.md with plots/*.svg for a sweep folder");
+  set_example(app, "stenomap report out/table3_8");
+  auto dir = std::make_shared<std::string>();
+  app->add_option("dir", *dir, "Sweep folder (results.jsonl, summary.json; optional figures/*.png, froc.json)")->required();
+  return {app, [=] {
+            write_report(*dir);
+            fmt::print("{}\n", (std::filesystem::path(*dir) / "report.html").string());
+            return 0;
+          }};
+}
+
+STENOMAP_REGISTER_COMMAND(report, 35, report_command);
+
+}  // namespace stenomap::cli
