@@ -27,7 +27,7 @@ Command map_command(CLI::App& parent) {
   app->add_option("input", o->in, "CT volume in HU")->required();
   app->add_option("-o,--output", o->out, "Output map (.mha, .nrrd, .nii.gz)")->required();
   app->add_option("--config", o->config, "Experiment YAML whose pipeline section gives the measure and parameters");
-  app->add_option("--measure", o->measure, "stenosis_map (robust defaults) or stenosis_map_published")->capture_default_str();
+  app->add_option("--measure", o->measure, "stenosis_map (robust defaults), stenosis_map_published or lumen_profile")->capture_default_str();
   add_set_option(app, o->set);
   app->add_flag("--u8", o->u8, "Store the 8-bit map of §3.5 (0..255 for [0,1])");
   return {app, [o] {
@@ -47,8 +47,10 @@ Command map_command(CLI::App& parent) {
             } else {
               params = Registry::instance().resolve(PluginKind::Measure, measure, o->set);
             }
-            if (measure != "stenosis_map" && measure != "stenosis_map_published")
-              throw usage_error(measure, "`stenomap map` runs stenosis_map or stenosis_map_published; use `stenomap measure` for others");
+            if (measure != "stenosis_map" && measure != "stenosis_map_published" && measure != "lumen_profile")
+              throw usage_error(measure, "`stenomap map` runs lumen_profile, stenosis_map or stenosis_map_published; use `stenomap measure` for others");
+            // The detection threshold: a detector that declares T_constrict sets it.
+            const double t_constrict = params.has("T_constrict") ? params.get_float("T_constrict") : kDefaultTConstrict;
             Volume<float> image = read_volume<float>(o->in);
             require_finite(image, o->in);
             auto t0 = std::chrono::steady_clock::now();
@@ -60,12 +62,12 @@ Command map_command(CLI::App& parent) {
             if (o->u8) write_volume(quantize_unit_interval(map), o->out);
             else write_volume(map, o->out);
             size_t above = 0;
-            for (float v : map) above += v > kDefaultTConstrict;
+            for (float v : map) above += v > t_constrict;
             nlohmann::json config{{"measure", measure}, {"params", params.to_json()}, {"u8", o->u8},
-                                  {"classification", {{"T_constrict", kDefaultTConstrict}}}};
+                                  {"classification", {{"T_constrict", t_constrict}}}};
             write_result_json(o->out + ".json",
                               {{"input", o->in}, {"map", o->out}, {"measure", measure}, {"params", params.to_json()},
-                               {"T_constrict", kDefaultTConstrict}, {"voxels_above_T_constrict", above},
+                               {"T_constrict", t_constrict}, {"voxels_above_T_constrict", above},
                                {"seconds", secs}, {"size", image.geometry().size}, {"spacing", image.geometry().spacing}},
                               config);
             fmt::print(stderr, "wrote {} and {}.json ({:.2f} s)\n", o->out, o->out, secs);

@@ -1,0 +1,400 @@
+#include "methods/lumen/centreline_tree.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <queue>
+
+#include "framework/volume/distance_transform.h"
+#include "methods/lumen/coronary_mask.h"
+
+namespace stenomap {
+namespace {
+
+using Vec = std::array<double, 3>;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Vec sub(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
+
+// One component's voxels with a local index, and its 26-neighbour steps in mm.
+struct Component {
+  const Geometry* grid;
+  std::vector<size_t> voxels;
+  std::vector<int32_t>* local;  // grid-sized: local index or -1
+
+  std::array<int64_t, 3> xyz(size_t i) const {
+    const int64_t nx = grid->size[0], ny = grid->size[1];
+    return {static_cast<int64_t>(i % nx), static_cast<int64_t>((i / nx) % ny), static_cast<int64_t>(i / (nx * ny))};
+  }
+  template <class F>
+  void neighbours(int32_t v, F&& f) const {
+    const auto [x, y, z] = xyz(voxels[v]);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (!dx && !dy && !dz) continue;
+          const int64_t X = x + dx, Y = y + dy, Z = z + dz;
+          if (X < 0 || Y < 0 || Z < 0 || X >= grid->size[0] || Y >= grid->size[1] || Z >= grid->size[2]) continue;
+          const int32_t w = (*local)[X + grid->size[0] * (Y + grid->size[1] * Z)];
+          if (w < 0) continue;
+          const double sx = dx * grid->spacing[0], sy = dy * grid->spacing[1], sz = dz * grid->spacing[2];
+          f(w, std::sqrt(sx * sx + sy * sy + sz * sz));
+        }
+  }
+};
+
+// Dijkstra from `source`; cost of a step of length l into voxel w is l * weight[w].
+void dijkstra(const Component& c, int32_t source, const std::vector<double>& weight, std::vector<double>& dist,
+              std::vector<int32_t>* parent) {
+  const size_t n = c.voxels.size();
+  dist.assign(n, kInf);
+  if (parent) parent->assign(n, -1);
+  using Item = std::pair<double, int32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  dist[source] = 0;
+  queue.push({0, source});
+  while (!queue.empty()) {
+    auto [d, v] = queue.top();
+    queue.pop();
+    if (d > dist[v]) continue;
+    c.neighbours(v, [&](int32_t w, double l) {
+      const double nd = d + l * weight[w];
+      if (nd < dist[w]) {
+        dist[w] = nd;
+        if (parent) (*parent)[w] = v;
+        queue.push({nd, w});
+      }
+    });
+  }
+}
+
+// A traced path of voxel indices (local), from its start (root or junction) to its end.
+struct RawBranch {
+  std::vector<int32_t> path;
+  int parent = -1, parent_point = -1;
+};
+
+std::vector<RawBranch> teasar(const Component& c, const std::vector<double>& depth, int32_t root,
+                              double min_branch_mm) {
+  const size_t n = c.voxels.size();
+  std::vector<double> ones(n, 1.0), centred(n), geodesic, cost;
+  for (size_t v = 0; v < n; ++v) centred[v] = 1.0 / std::max(depth[v] * depth[v], 1e-3);
+  std::vector<int32_t> parent;
+  dijkstra(c, root, ones, geodesic, nullptr);
+  dijkstra(c, root, centred, cost, &parent);
+
+  std::vector<uint8_t> covered(n, 0);
+  std::vector<int32_t> on_branch(n, -1), on_point(n, -1);
+  std::vector<RawBranch> out;
+  const auto& sp = c.grid->spacing;
+  auto cover = [&](int32_t v) {
+    const double r = 1.5 * depth[v] + 0.5;
+    const auto [x, y, z] = c.xyz(c.voxels[v]);
+    const int64_t rx = std::ceil(r / sp[0]), ry = std::ceil(r / sp[1]), rz = std::ceil(r / sp[2]);
+    for (int64_t Z = std::max<int64_t>(0, z - rz); Z <= std::min(c.grid->size[2] - 1, z + rz); ++Z)
+      for (int64_t Y = std::max<int64_t>(0, y - ry); Y <= std::min(c.grid->size[1] - 1, y + ry); ++Y)
+        for (int64_t X = std::max<int64_t>(0, x - rx); X <= std::min(c.grid->size[0] - 1, x + rx); ++X) {
+          const double ddx = (X - x) * sp[0], ddy = (Y - y) * sp[1], ddz = (Z - z) * sp[2];
+          if (ddx * ddx + ddy * ddy + ddz * ddz > r * r) continue;
+          const size_t gi = X + c.grid->size[0] * (Y + c.grid->size[1] * Z);
+          const int32_t w = (*c.local)[gi];
+          if (w >= 0 && static_cast<size_t>(w) < n && c.voxels[w] == gi) covered[w] = 1;  // this component's
+        }
+  };
+  for (int guard = 0; guard < 4096; ++guard) {
+    int32_t target = -1;
+    for (size_t v = 0; v < n; ++v)
+      if (!covered[v] && std::isfinite(geodesic[v]) && (target < 0 || geodesic[v] > geodesic[target])) target = v;
+    if (target < 0) break;
+    std::vector<int32_t> path;
+    int32_t v = target;
+    while (v >= 0 && on_branch[v] < 0) {
+      path.push_back(v);
+      if (v == root) break;
+      v = parent[v];
+    }
+    const bool joins = v >= 0 && on_branch[v] >= 0;
+    if (joins) path.push_back(v);
+    std::reverse(path.begin(), path.end());  // start (junction or root) -> end
+    double length = 0;
+    for (size_t k = 1; k < path.size(); ++k) length += std::abs(geodesic[path[k]] - geodesic[path[k - 1]]);
+    const double join_radius = joins ? depth[path.front()] : 0.0;
+    for (int32_t w : path) cover(w);
+    covered[target] = 1;
+    if (out.empty() ? path.size() < 2 : length < min_branch_mm + join_radius) continue;  // a spur
+    RawBranch b;
+    b.path = path;
+    if (joins) {
+      b.parent = on_branch[path.front()];
+      b.parent_point = on_point[path.front()];
+    }
+    const int id = static_cast<int>(out.size());
+    for (size_t k = joins ? 1 : 0; k < path.size(); ++k) {
+      on_branch[path[k]] = id;
+      on_point[path[k]] = static_cast<int>(k);
+    }
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+// Gaussian smoothing of a polyline along its arc (sigma in mm), ends kept, then
+// resampling every `step` mm.
+std::vector<CentrelinePoint> smooth_and_resample(const std::vector<Vec>& raw, double sigma, double step) {
+  const size_t n = raw.size();
+  std::vector<double> arc(n, 0.0);
+  for (size_t k = 1; k < n; ++k) arc[k] = arc[k - 1] + norm(sub(raw[k], raw[k - 1]));
+  std::vector<Vec> smooth(n);
+  for (size_t k = 0; k < n; ++k) {
+    // The window shrinks near the ends so they stay where they are.
+    const double s = std::min({sigma, arc[k] / 2, (arc[n - 1] - arc[k]) / 2});
+    if (s <= 1e-6) {
+      smooth[k] = raw[k];
+      continue;
+    }
+    Vec acc{0, 0, 0};
+    double wsum = 0;
+    for (size_t j = 0; j < n; ++j) {
+      const double d = arc[j] - arc[k];
+      if (std::abs(d) > 3 * s) continue;
+      const double w = std::exp(-0.5 * d * d / (s * s));
+      for (int a = 0; a < 3; ++a) acc[a] += w * raw[j][a];
+      wsum += w;
+    }
+    for (int a = 0; a < 3; ++a) smooth[k][a] = acc[a] / wsum;
+  }
+  std::vector<double> sarc(n, 0.0);
+  for (size_t k = 1; k < n; ++k) sarc[k] = sarc[k - 1] + norm(sub(smooth[k], smooth[k - 1]));
+  std::vector<CentrelinePoint> out;
+  const double total = sarc[n - 1];
+  const int m = std::max(1, static_cast<int>(std::round(total / step)));
+  size_t j = 0;
+  for (int i = 0; i <= m; ++i) {
+    const double s = total * i / m;
+    while (j + 2 < n && sarc[j + 1] < s) ++j;
+    const double seg = sarc[j + 1] - sarc[j];
+    const double t = seg > 0 ? std::clamp((s - sarc[j]) / seg, 0.0, 1.0) : 0.0;
+    CentrelinePoint p;
+    for (int a = 0; a < 3; ++a) p.position_mm[a] = smooth[j][a] + t * (smooth[j + 1][a] - smooth[j][a]);
+    p.arc_mm = s;
+    out.push_back(p);
+  }
+  for (size_t k = 0; k < out.size(); ++k) {
+    const auto& a = out[k == 0 ? 0 : k - 1].position_mm;
+    const auto& b = out[std::min(out.size() - 1, k + 1)].position_mm;
+    Vec t = sub(b, a);
+    const double l = norm(t);
+    out[k].tangent = l > 0 ? Vec{t[0] / l, t[1] / l, t[2] / l} : Vec{0, 0, 1};
+  }
+  return out;
+}
+
+struct Traced {
+  std::vector<RawBranch> branches;
+  std::vector<size_t> voxels;  // the component's
+};
+
+std::vector<Traced> trace_all(const Volume<uint8_t>& lumen, const Volume<float>& depth_mm,
+                              const Volume<float>& to_wide, const CentrelineParams& p) {
+  const auto comps = connected_components(lumen);
+  std::vector<Traced> out(comps.size());
+  // One grid of local indices for all components: they are disjoint, and a mask
+  // neighbour of a component's voxel is in the same component.
+  std::vector<int32_t> local(lumen.voxels(), -1);
+  for (const auto& comp : comps)
+    for (size_t v = 0; v < comp.size(); ++v) local[comp[v]] = static_cast<int32_t>(v);
+  tbb::parallel_for(size_t{0}, comps.size(), [&](size_t ci) {
+    Component c{&lumen.geometry(), comps[ci], &local};
+    std::vector<double> depth(c.voxels.size());
+    for (size_t v = 0; v < c.voxels.size(); ++v) depth[v] = depth_mm[c.voxels[v]];
+    // Root: nearest to a wide structure (within 3 mm), else an end of the longest path.
+    int32_t root = -1;
+    if (!to_wide.empty()) {
+      double best = 3.0;
+      for (size_t v = 0; v < c.voxels.size(); ++v)
+        if (to_wide[c.voxels[v]] < best) best = to_wide[c.voxels[v]], root = static_cast<int32_t>(v);
+    }
+    if (root < 0) {
+      std::vector<double> ones(c.voxels.size(), 1.0), g;
+      const int32_t deepest = static_cast<int32_t>(std::max_element(depth.begin(), depth.end()) - depth.begin());
+      dijkstra(c, deepest, ones, g, nullptr);
+      root = static_cast<int32_t>(std::max_element(g.begin(), g.end(),
+                                                   [](double a, double b) {
+                                                     return (std::isfinite(a) ? a : -1) < (std::isfinite(b) ? b : -1);
+                                                   }) -
+                                  g.begin());
+    }
+    out[ci].branches = teasar(c, depth, root, p.min_branch_mm);
+    out[ci].voxels = comps[ci];
+  });
+  return out;
+}
+
+Vec physical(const Geometry& g, size_t i) {
+  const int64_t nx = g.size[0], ny = g.size[1];
+  return g.to_physical({double(i % nx), double((i / nx) % ny), double(i / (nx * ny))});
+}
+
+// An end of a traced tree and the direction it points out of its component.
+struct End {
+  size_t component;
+  Vec at, out;
+};
+
+std::vector<End> tree_ends(const Traced& t, size_t ci, const Geometry& g) {
+  std::vector<End> ends;
+  auto end_of = [&](const std::vector<int32_t>& path, bool last) {
+    if (path.size() < 3) return;
+    const size_t n = path.size();
+    const Vec a = physical(g, t.voxels[path[last ? n - 1 : 0]]);
+    // The direction over the last ~2 mm of the path.
+    Vec b = a;
+    double l = 0;
+    for (size_t k = 1; k < n && l < 2.0; ++k) {
+      b = physical(g, t.voxels[path[last ? n - 1 - k : k]]);
+      l = norm(sub(a, b));
+    }
+    Vec d = sub(a, b);
+    const double nd = norm(d);
+    if (nd <= 0) return;
+    ends.push_back({ci, a, {d[0] / nd, d[1] / nd, d[2] / nd}});
+  };
+  for (size_t b = 0; b < t.branches.size(); ++b) {
+    end_of(t.branches[b].path, true);
+    if (b == 0) end_of(t.branches[b].path, false);
+  }
+  return ends;
+}
+
+// Draws the segment a-b into the mask, one voxel thick (26-connected).
+void draw_bridge(Volume<uint8_t>& mask, const Vec& a, const Vec& b) {
+  const auto& g = mask.geometry();
+  const auto ia = g.to_index(a), ib = g.to_index(b);
+  double len = 0;
+  for (int k = 0; k < 3; ++k) len = std::max(len, std::abs(ib[k] - ia[k]));
+  const int steps = static_cast<int>(std::ceil(len * 2)) + 1;
+  for (int s = 0; s <= steps; ++s) {
+    const double t = double(s) / steps;
+    const int64_t x = std::llround(ia[0] + t * (ib[0] - ia[0]));
+    const int64_t y = std::llround(ia[1] + t * (ib[1] - ia[1]));
+    const int64_t z = std::llround(ia[2] + t * (ib[2] - ia[2]));
+    if (mask.inside(x, y, z)) mask(x, y, z) = 1;
+  }
+}
+
+}  // namespace
+
+CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume<uint8_t>& wide,
+                                   const CentrelineParams& p) {
+  CentrelineTree tree;
+  const Geometry& g = lumen_in.geometry();
+  Volume<float> to_wide;
+  if (!wide.empty()) {
+    bool any = false;
+    for (uint8_t v : wide) any |= v != 0;
+    if (any) to_wide = distance_to_mask_mm(wide);
+  }
+  Volume<uint8_t> lumen = lumen_in.clone();
+  Volume<float> depth = distance_to_background_mm(lumen);
+  std::vector<Traced> traced = trace_all(lumen, depth, to_wide, p);
+
+  // Bridges between the ends of different components that point at each other.
+  std::vector<End> ends;
+  for (size_t ci = 0; ci < traced.size(); ++ci) {
+    auto e = tree_ends(traced[ci], ci, g);
+    ends.insert(ends.end(), e.begin(), e.end());
+  }
+  struct Candidate {
+    double score;
+    size_t a, b;
+  };
+  std::vector<Candidate> candidates;
+  const double cos_max = std::cos(45.0 * M_PI / 180.0), cos_short = std::cos(70.0 * M_PI / 180.0);
+  for (size_t i = 0; i < ends.size(); ++i)
+    for (size_t j = i + 1; j < ends.size(); ++j) {
+      if (ends[i].component == ends[j].component) continue;
+      const Vec v = sub(ends[j].at, ends[i].at);
+      const double l = norm(v);
+      if (l > p.max_gap_mm || l <= 0) continue;
+      const Vec u{v[0] / l, v[1] / l, v[2] / l};
+      const double ci = dot(ends[i].out, u), cj = -dot(ends[j].out, u);
+      // Short gaps tolerate more bend: the direction of a ragged end is poorly defined.
+      const double need = l < 3.0 ? cos_short : cos_max;
+      if (ci < need || cj < need) continue;
+      candidates.push_back({l * (3.0 - ci - cj), i, j});
+    }
+  std::sort(candidates.begin(), candidates.end(), [](const auto& x, const auto& y) { return x.score < y.score; });
+  std::vector<size_t> root(traced.size());
+  std::iota(root.begin(), root.end(), 0);
+  auto find = [&](size_t x) {
+    while (root[x] != x) x = root[x] = root[root[x]];
+    return x;
+  };
+  std::vector<uint8_t> used(ends.size(), 0);
+  std::vector<std::pair<Vec, Vec>> bridges;
+  for (const auto& c : candidates) {
+    if (used[c.a] || used[c.b]) continue;
+    const size_t ra = find(ends[c.a].component), rb = find(ends[c.b].component);
+    if (ra == rb) continue;
+    root[ra] = rb;
+    used[c.a] = used[c.b] = 1;
+    draw_bridge(lumen, ends[c.a].at, ends[c.b].at);
+    bridges.push_back({ends[c.a].at, ends[c.b].at});
+  }
+  tree.bridges = static_cast<int>(bridges.size());
+  if (!bridges.empty()) {
+    depth = distance_to_background_mm(lumen);
+    traced = trace_all(lumen, depth, to_wide, p);
+  }
+
+  // Branches in the patient frame, smoothed and resampled.
+  for (const Traced& t : traced) {
+    const int offset = static_cast<int>(tree.branches.size());
+    std::vector<std::vector<CentrelinePoint>> resampled;
+    for (const RawBranch& rb : t.branches) {
+      std::vector<Vec> raw;
+      for (int32_t v : rb.path) raw.push_back(physical(g, t.voxels[v]));
+      Branch b;
+      b.id = static_cast<int>(tree.branches.size());
+      b.parent = rb.parent < 0 ? -1 : rb.parent + offset;
+      b.points = smooth_and_resample(raw, p.smooth_mm, p.step_mm);
+      if (b.parent >= 0) {
+        // The parent's resampled point nearest to the junction.
+        const auto& pp = tree.branches[b.parent].points;
+        double best = kInf;
+        for (size_t k = 0; k < pp.size(); ++k) {
+          const double d = norm(sub(pp[k].position_mm, b.points.front().position_mm));
+          if (d < best) best = d, b.parent_point = static_cast<int>(k);
+        }
+      }
+      for (auto& cp : b.points) {
+        const auto idx = g.to_index(cp.position_mm);
+        const int64_t x = std::clamp<int64_t>(std::llround(idx[0]), 0, g.size[0] - 1);
+        const int64_t y = std::clamp<int64_t>(std::llround(idx[1]), 0, g.size[1] - 1);
+        const int64_t z = std::clamp<int64_t>(std::llround(idx[2]), 0, g.size[2] - 1);
+        cp.radius_mm = depth(x, y, z);
+      }
+      for (const auto& [a, bb] : bridges) {
+        // A branch is bridged when it runs along one of the bridges.
+        for (const auto& cp : b.points) {
+          const Vec ab = sub(bb, a), ap = sub(cp.position_mm, a);
+          const double t2 = std::clamp(dot(ap, ab) / std::max(dot(ab, ab), 1e-9), 0.0, 1.0);
+          const Vec q{a[0] + t2 * ab[0], a[1] + t2 * ab[1], a[2] + t2 * ab[2]};
+          if (t2 > 0.2 && t2 < 0.8 && norm(sub(cp.position_mm, q)) < 0.5) {
+            b.bridged = true;
+            break;
+          }
+        }
+      }
+      tree.branches.push_back(std::move(b));
+    }
+  }
+  return tree;
+}
+
+}  // namespace stenomap

@@ -1,0 +1,57 @@
+#pragma once
+// Coronary centrelines as a tree of branches, from a lumen mask (coronary_mask.h).
+//
+// Per 26-connected component, TEASAR skeletonisation (Sato et al. 2000):
+//   - D = distance to the mask border (mm); the root is the voxel nearest to a wide
+//     structure (the ostium at the aorta) when one lies within 3 mm, otherwise an end of
+//     the component's longest geodesic path;
+//   - Dijkstra from the root twice: geodesic length (mm), and a centred cost
+//     step / D^2 whose parent pointers give paths along the middle of the lumen;
+//   - repeatedly, the uncovered voxel farthest from the root (geodesic) is traced back
+//     along the centred paths to the tree; a path shorter than min_branch_mm plus the
+//     radius where it joins is a spur and only covers; every path covers the voxels
+//     within 1.5 D + 0.5 mm of it.
+// Gaps: a severe stenosis or an occlusion cuts the mask in two. An end of one
+// component is bridged to an end of another when they lie within max_gap_mm and both
+// ends point at each other within 45 degrees (70 below 3 mm, where a ragged end's
+// direction is poorly defined); the bridge is drawn into the mask and the
+// trees are traced again, so the centreline runs straight through the gap.
+// Each branch is smoothed along its arc (Gaussian, smooth_mm) and resampled every
+// step_mm; tangents are central differences.
+#include <array>
+#include <vector>
+
+#include "framework/volume/volume.h"
+
+namespace stenomap {
+
+struct CentrelineParams {
+  double min_branch_mm = 0, max_gap_mm = 0, smooth_mm = 0, step_mm = 0;
+};
+
+struct CentrelinePoint {
+  std::array<double, 3> position_mm{};  // patient frame (the image's physical space)
+  std::array<double, 3> tangent{};      // unit, towards the branch's end
+  double radius_mm = 0;                 // distance to the mask border
+  double arc_mm = 0;                    // from the branch's start
+};
+
+struct Branch {
+  int id = 0;
+  int parent = -1;         // -1 for a tree's first branch (from its root)
+  int parent_point = -1;   // the parent's point where this branch leaves it
+  bool bridged = false;    // runs through a gap of the mask
+  std::vector<CentrelinePoint> points;
+  double length_mm() const { return points.empty() ? 0.0 : points.back().arc_mm; }
+};
+
+struct CentrelineTree {
+  std::vector<Branch> branches;
+  int bridges = 0;
+};
+
+// `wide` (may be empty): structures the coronaries leave (aorta), for the roots.
+CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen, const Volume<uint8_t>& wide,
+                                   const CentrelineParams& p);
+
+}  // namespace stenomap

@@ -1,0 +1,20 @@
+#pragma once
+// The detector's files (docs/lumen-profile.md, "Outputs"):
+//   lesions.json  every lesion (patient-frame mm), the intensity model, notes, provenance
+//   lesions.csv   one row per lesion, plain (provenance in the JSON)
+//   centrelines.csv          branch, parent, point, x, y, z, radius, diameter, reference, degree
+//   centrelines.mrk.json     a 3D Slicer Markups document: one open curve per branch (LPS)
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "methods/lumen/lumen_profile.h"
+
+namespace stenomap {
+
+nlohmann::json lesion_to_json(const Lesion& l);
+nlohmann::json lesions_document(const LumenProfileResult& r);
+std::string lesions_csv(const LumenProfileResult& r);
+std::string centrelines_csv(const LumenProfileResult& r);
+nlohmann::json slicer_markups(const CentrelineTree& tree);
+
+}  // namespace stenomap

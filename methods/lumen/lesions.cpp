@@ -1,0 +1,165 @@
+#include "methods/lumen/lesions.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace stenomap {
+namespace {
+
+std::vector<double> gaussian_smooth(const std::vector<double>& v, const std::vector<double>& arc, double sigma) {
+  if (sigma <= 0) return v;
+  std::vector<double> out(v.size());
+  for (size_t k = 0; k < v.size(); ++k) {
+    double acc = 0, ws = 0;
+    for (size_t j = 0; j < v.size(); ++j) {
+      const double d = arc[j] - arc[k];
+      if (std::abs(d) > 3 * sigma) continue;
+      const double w = std::exp(-0.5 * d * d / (sigma * sigma));
+      acc += w * v[j];
+      ws += w;
+    }
+    out[k] = acc / ws;
+  }
+  return out;
+}
+
+// Local linear fit of d over the `use` points within +-half of each point; where too
+// few, the previous estimate stays.
+std::vector<double> local_linear(const std::vector<double>& d, const std::vector<double>& arc,
+                                 const std::vector<uint8_t>& use, double half, const std::vector<double>& prev) {
+  std::vector<double> out(prev);
+  for (size_t k = 0; k < d.size(); ++k) {
+    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (size_t j = 0; j < d.size(); ++j) {
+      if (!use[j]) continue;
+      const double x = arc[j] - arc[k];
+      if (std::abs(x) > half) continue;
+      n += 1, sx += x, sy += d[j], sxx += x * x, sxy += x * d[j];
+    }
+    if (n < 4) continue;
+    const double det = n * sxx - sx * sx;
+    // Intercept at x = 0; a flat mean when the points sit on one side only.
+    out[k] = det > 1e-9 * n * n ? (sxx * sy - sx * sxy) / det : sy / n;
+    if (!(out[k] > 0)) out[k] = prev[k];
+  }
+  return out;
+}
+
+}  // namespace
+
+BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections, double excluded_start_mm,
+                             bool measure_start, const std::vector<uint8_t>& junction, const LesionParams& p) {
+  BranchProfile pr;
+  const size_t n = b.points.size();
+  pr.sections = std::move(sections);
+  std::vector<double> arc(n);
+  pr.diameter_mm.resize(n);
+  pr.measurable.assign(n, 1);
+  const double total = b.length_mm();
+  for (size_t k = 0; k < n; ++k) {
+    arc[k] = b.points[k].arc_mm;
+    pr.diameter_mm[k] = 2.0 * std::sqrt(pr.sections[k].area_mm2 / M_PI);  // d_m until the reference is known
+    const bool in_parent = arc[k] < excluded_start_mm;
+    const bool at_start = !measure_start && arc[k] < p.end_margin_mm;
+    const bool at_end = arc[k] > total - p.end_margin_mm;
+    if (in_parent || at_start || at_end) pr.measurable[k] = 0;
+  }
+  // The reference is fitted away from junctions, where a side branch's lumen inflates
+  // the cross-section.
+  std::vector<uint8_t> fit(n);
+  for (size_t k = 0; k < n; ++k) fit[k] = pr.measurable[k] && !(k < junction.size() && junction[k]);
+  std::vector<double> ref = running_quantile(pr.diameter_mm, arc, p.reference_window_mm, 0.75, &fit);
+  for (int it = 0; it < 3; ++it) {
+    std::vector<uint8_t> healthy(n, 0);
+    for (size_t k = 0; k < n; ++k)
+      healthy[k] = fit[k] && pr.diameter_mm[k] >= (1.0 - p.healthy_drop) * ref[k];
+    ref = local_linear(pr.diameter_mm, arc, healthy, p.reference_window_mm, ref);
+  }
+  pr.reference_mm = ref;
+  pr.measured_diameter_mm = pr.diameter_mm;
+  pr.lumen_area_mm2.resize(n);
+  std::vector<double> g(n, 0.0), ga(n, 0.0);
+  for (size_t k = 0; k < n; ++k) {
+    const CrossSection& cs = pr.sections[k];
+    const double a_ref = M_PI * 0.25 * ref[k] * ref[k];
+    double a = cs.area_mm2;
+    if (a < a_ref) {
+      const double alpha = std::clamp((p.plaque_hu - cs.background_hu) / std::max(cs.lumen_hu - cs.background_hu, 1.0), 0.0, 0.8);
+      a = std::max(0.0, (a - alpha * std::max(0.0, a_ref - cs.excluded_mm2)) / (1.0 - alpha));
+    }
+    pr.lumen_area_mm2[k] = a;
+    pr.diameter_mm[k] = 2.0 * std::sqrt(a / M_PI);
+    if (ref[k] <= 0) continue;
+    g[k] = 1.0 - pr.diameter_mm[k] / ref[k];
+    ga[k] = 1.0 - a / a_ref;
+  }
+  g = gaussian_smooth(g, arc, p.degree_smooth_mm);
+  ga = gaussian_smooth(ga, arc, p.degree_smooth_mm);
+  pr.degree.resize(n);
+  pr.area_degree.resize(n);
+  for (size_t k = 0; k < n; ++k) {
+    pr.degree[k] = pr.measurable[k] ? std::clamp(g[k], 0.0, 1.0) : 0.0;
+    pr.area_degree[k] = pr.measurable[k] ? std::clamp(ga[k], 0.0, 1.0) : 0.0;
+  }
+  return pr;
+}
+
+std::vector<Lesion> find_lesions(const Branch& b, const BranchProfile& pr, const LesionParams& p) {
+  const size_t n = b.points.size();
+  std::vector<Lesion> out;
+  // The healthy scatter of the degree (robust: 1.4826 MAD of 1 - d/d_ref).
+  std::vector<double> dev;
+  for (size_t k = 0; k < n; ++k)
+    if (pr.measurable[k] && pr.reference_mm[k] > 0 && pr.degree[k] < p.run_threshold)
+      dev.push_back(std::abs(1.0 - pr.diameter_mm[k] / pr.reference_mm[k]));
+  double sigma = 0.05;
+  if (dev.size() >= 8) {
+    std::nth_element(dev.begin(), dev.begin() + dev.size() / 2, dev.end());
+    sigma = std::max(0.02, 1.4826 * dev[dev.size() / 2]);
+  }
+  // Runs of g >= run_threshold, merged over short gaps.
+  std::vector<std::pair<size_t, size_t>> runs;
+  for (size_t k = 0; k < n; ++k) {
+    if (pr.degree[k] < p.run_threshold) continue;
+    size_t e = k;
+    while (e + 1 < n && pr.degree[e + 1] >= p.run_threshold) ++e;
+    if (!runs.empty() && b.points[k].arc_mm - b.points[runs.back().second].arc_mm < p.merge_gap_mm)
+      runs.back().second = e;
+    else
+      runs.push_back({k, e});
+    k = e;
+  }
+  for (const auto& [s, e] : runs) {
+    size_t c = s;
+    for (size_t k = s; k <= e; ++k)
+      if (pr.degree[k] > pr.degree[c]) c = k;
+    if (pr.degree[c] < p.min_degree) continue;
+    Lesion l;
+    l.branch = b.id;
+    l.first = s, l.last = e, l.centre = c;
+    l.start_mm = b.points[s].position_mm, l.end_mm = b.points[e].position_mm, l.centre_mm = b.points[c].position_mm;
+    l.start_arc_mm = b.points[s].arc_mm, l.end_arc_mm = b.points[e].arc_mm;
+    l.length_mm = l.end_arc_mm - l.start_arc_mm;
+    l.degree = pr.degree[c];
+    l.area_degree = pr.area_degree[c];
+    l.reference_diameter_mm = pr.reference_mm[c];
+    l.mld_mm = (1.0 - l.degree) * l.reference_diameter_mm;
+    l.mla_mm2 = pr.lumen_area_mm2[c];
+    // Plaque: calcium area over the plaque area (reference lumen minus lumen).
+    double calcium = 0, plaque = 0;
+    for (size_t k = s; k <= e; ++k) {
+      calcium = std::max(calcium, pr.sections[k].calcium_mm2);
+      plaque = std::max(plaque, M_PI * 0.25 * pr.reference_mm[k] * pr.reference_mm[k] - pr.lumen_area_mm2[k]);
+    }
+    l.calcium_fraction = plaque > 0 ? std::min(1.0, calcium / plaque) : (calcium > 0 ? 1.0 : 0.0);
+    // The calcium region of a blurred image is about half the true one (three_stenoses,
+    // calcified: 0.36 measured for 0.73): the classes are cut at 0.3 and 0.05.
+    l.plaque = l.calcium_fraction >= 0.3 ? "calcified" : l.calcium_fraction >= 0.05 ? "mixed" : "noncalcified";
+    l.significant = l.degree >= p.significant_degree;
+    l.confidence = 0.5 * std::erfc(-(l.degree - p.significant_degree) / (sigma * std::sqrt(2.0)));
+    out.push_back(l);
+  }
+  return out;
+}
+
+}  // namespace stenomap

@@ -1,0 +1,66 @@
+#pragma once
+// From a branch's lumen profile to its lesions.
+//
+// Reference (healthy) diameter, robust to the lesions it must find and to tapering:
+//   d_ref^0 = 75th percentile of d over +-reference_window_mm; then, three times, the points
+//   with d >= (1 - healthy_drop) d_ref are "healthy" and d_ref(s) is the local linear
+//   least-squares fit of d against arc over the healthy points of the window.
+// Plaque-aware lumen area: the disc integral A_m counts non-calcified plaque (plaque_hu,
+// between the background B and the lumen level L) as a fraction alpha = (P - B) / (L - B)
+// of lumen. With the reference area A_ref = pi d_ref^2 / 4 and the excluded (calcium)
+// area A_x, A_m = A + alpha (A_ref - A - A_x), so where A_m < A_ref
+//   A = (A_m - alpha (A_ref - A_x)) / (1 - alpha),
+// and A = A_m on healthy points (the reference is fitted to d_m = 2 sqrt(A_m / pi)).
+// Degree per point: the % diameter stenosis g = 1 - d / d_ref (clamped to [0, 1],
+// Gaussian-smoothed over degree_smooth_mm), and the % area stenosis 1 - A / A_ref.
+// Lesions: runs of g >= run_threshold merged over gaps shorter than merge_gap_mm whose
+// peak reaches min_degree. Each has its extent and centre (the point of minimal
+// diameter) in the patient frame, MLD, MLA, reference diameter, degree, a plaque class
+// from the calcium area in its cross-sections (calcified >= 0.3 of the plaque area, mixed
+// >= 0.05: the calcium region of a blurred image is about half the true one), and a confidence Phi((g - T) / sigma_g)
+// with sigma_g the branch's healthy scatter of g.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "methods/lumen/centreline_tree.h"
+#include "methods/lumen/cross_section.h"
+
+namespace stenomap {
+
+struct LesionParams {
+  double reference_window_mm = 0, healthy_drop = 0, degree_smooth_mm = 0;
+  double run_threshold = 0, merge_gap_mm = 0, min_degree = 0, end_margin_mm = 0;
+  double significant_degree = 0;  // T_constrict: a lesion at or above it is significant
+  double plaque_hu = 0;           // non-calcified plaque
+};
+
+// A branch's profile: per point of the branch.
+struct BranchProfile {
+  std::vector<CrossSection> sections;
+  std::vector<double> measured_diameter_mm;  // d_m, of the disc integral
+  std::vector<double> lumen_area_mm2;        // A, plaque-aware
+  std::vector<double> diameter_mm, reference_mm, degree, area_degree;
+  std::vector<uint8_t> measurable;  // 0 at the branch ends and inside a parent's lumen
+};
+
+struct Lesion {
+  int id = 0, branch = 0;
+  size_t first = 0, last = 0, centre = 0;  // point indices on the branch
+  std::array<double, 3> start_mm{}, end_mm{}, centre_mm{};
+  double start_arc_mm = 0, end_arc_mm = 0, length_mm = 0;
+  double mld_mm = 0, mla_mm2 = 0, reference_diameter_mm = 0;
+  double degree = 0, area_degree = 0;  // fractions
+  std::string plaque;                  // calcified, mixed, noncalcified
+  double calcium_fraction = 0, confidence = 0;
+  bool significant = false;
+};
+
+// `excluded_start_mm`: the branch's first mm lie inside (or next to) its parent's lumen;
+// `junction`: per point, 1 where a side branch leaves (not used for the reference).
+BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections, double excluded_start_mm,
+                             bool measure_start, const std::vector<uint8_t>& junction, const LesionParams& p);
+
+std::vector<Lesion> find_lesions(const Branch& b, const BranchProfile& profile, const LesionParams& p);
+
+}  // namespace stenomap

@@ -1,0 +1,235 @@
+#include "methods/lumen/lumen_profile.h"
+
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "framework/registry/registry.h"
+#include "framework/util/error.h"
+#include "methods/measures/measure.h"
+
+namespace stenomap {
+namespace {
+
+using Vec = std::array<double, 3>;
+
+double distance(const Vec& a, const Vec& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+// Keeps the trees (first branch and its descendants) that pass within 3 mm of a seed.
+void keep_seeded(CentrelineTree& tree, const std::vector<Vec>& seeds) {
+  if (seeds.empty()) return;
+  const size_t n = tree.branches.size();
+  std::vector<int> tree_of(n);
+  for (size_t b = 0; b < n; ++b) {
+    int r = static_cast<int>(b);
+    while (tree.branches[r].parent >= 0) r = tree.branches[r].parent;
+    tree_of[b] = r;
+  }
+  std::vector<uint8_t> keep_tree(n, 0);
+  for (size_t b = 0; b < n; ++b)
+    for (const auto& pt : tree.branches[b].points)
+      for (const Vec& s : seeds)
+        if (distance(pt.position_mm, s) <= 3.0) keep_tree[tree_of[b]] = 1;
+  std::vector<int> new_id(n, -1);
+  std::vector<Branch> kept;
+  for (size_t b = 0; b < n; ++b)
+    if (keep_tree[tree_of[b]]) {
+      new_id[b] = static_cast<int>(kept.size());
+      kept.push_back(tree.branches[b]);
+    }
+  for (Branch& b : kept) {
+    b.id = new_id[b.id];
+    if (b.parent >= 0) b.parent = new_id[b.parent];
+  }
+  tree.branches = std::move(kept);
+}
+
+// The degree over each lesion's lumen and wall: voxels within d_ref / 2 + 0.5 mm of
+// its centreline points.
+void paint_lesion(Volume<float>& map, const Branch& b, const BranchProfile& pr, const Lesion& l) {
+  const auto& g = map.geometry();
+  for (size_t k = l.first; k <= l.last; ++k) {
+    const float value = static_cast<float>(pr.degree[k]);
+    const double r = 0.5 * pr.reference_mm[k] + 0.5;
+    const auto c = g.to_index(b.points[k].position_mm);
+    int64_t lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::max<int64_t>(0, static_cast<int64_t>(std::floor(c[a] - r / g.spacing[a])));
+      hi[a] = std::min<int64_t>(g.size[a] - 1, static_cast<int64_t>(std::ceil(c[a] + r / g.spacing[a])));
+    }
+    for (int64_t z = lo[2]; z <= hi[2]; ++z)
+      for (int64_t y = lo[1]; y <= hi[1]; ++y)
+        for (int64_t x = lo[0]; x <= hi[0]; ++x) {
+          const double dx = (x - c[0]) * g.spacing[0], dy = (y - c[1]) * g.spacing[1], dz = (z - c[2]) * g.spacing[2];
+          if (dx * dx + dy * dy + dz * dz > r * r) continue;
+          float& m = map(x, y, z);
+          m = std::max(m, value);
+        }
+  }
+}
+
+// A coronary is a bright tube in darker tissue: branches whose median contrast between
+// the centre and the surrounding ring is below `fraction` of the scan's lumen-tissue
+// contrast (soft tissue just above the threshold, the rims of chambers) are dropped;
+// their children become roots.
+void drop_low_contrast(LumenProfileResult& r, double fraction) {
+  const double needed = fraction * (r.model.lumen_hu - r.model.tissue_hu);
+  const size_t n = r.tree.branches.size();
+  std::vector<int> new_id(n, -1);
+  std::vector<Branch> kept;
+  std::vector<BranchProfile> kept_profiles;
+  for (size_t b = 0; b < n; ++b) {
+    std::vector<double> c;
+    for (const auto& cs : r.profiles[b].sections) c.push_back(cs.centre_hu - cs.background_hu);
+    std::nth_element(c.begin(), c.begin() + c.size() / 2, c.end());
+    if (c.empty() || c[c.size() / 2] < needed) continue;
+    new_id[b] = static_cast<int>(kept.size());
+    kept.push_back(std::move(r.tree.branches[b]));
+    kept_profiles.push_back(std::move(r.profiles[b]));
+  }
+  for (Branch& b : kept) {
+    b.id = new_id[b.id];
+    if (b.parent >= 0 && new_id[b.parent] < 0) b.parent = b.parent_point = -1;
+    else if (b.parent >= 0) b.parent = new_id[b.parent];
+  }
+  r.tree.branches = std::move(kept);
+  r.profiles = std::move(kept_profiles);
+}
+
+}  // namespace
+
+LumenProfileParams LumenProfileParams::from(const ParamSet& s) {
+  LumenProfileParams p;
+  p.intensity = {s.get_float("tissue_lo_hu"), s.get_float("tissue_hi_hu"), s.get_float("lumen_lo_hu"),
+                 s.get_float("threshold_fraction"), s.get_float("calcium_factor")};
+  p.mask = {s.get_float("max_diameter_mm"), s.get_float("min_component_mm3"), s.get_float("mask_smooth_mm")};
+  p.centrelines = {s.get_float("min_branch_mm"), s.get_float("max_gap_mm"), s.get_float("smooth_mm"),
+                   s.get_float("step_mm")};
+  p.cross_section = {s.get_float("disc_margin_mm"), s.get_float("ring_mm"), s.get_float("sample_mm"),
+                     s.get_float("calcium_factor"), s.get_float("calcium_rim_mm"), s.get_float("bloom_sigmas"),
+                     s.get_float("section_smooth_mm")};
+  p.lesions = {s.get_float("reference_window_mm"), s.get_float("healthy_drop"), s.get_float("degree_smooth_mm"),
+               s.get_float("run_threshold"),       s.get_float("merge_gap_mm"), s.get_float("min_degree"),
+               s.get_float("end_margin_mm"),       s.get_float("T_constrict"),  s.get_float("plaque_hu")};
+  p.min_contrast_fraction = s.get_float("min_contrast_fraction");
+  const auto& seeds = s.get_floats("seeds_mm");
+  if (seeds.size() % 3 != 0)
+    throw usage_error("seeds_mm", fmt::format("expected x,y,z triples in mm, got {} numbers", seeds.size()));
+  for (size_t i = 0; i < seeds.size(); i += 3) p.seeds_mm.push_back({seeds[i], seeds[i + 1], seeds[i + 2]});
+  return p;
+}
+
+ParamSchema lumen_profile_params() {
+  return {
+      float_param("tissue_lo_hu", -250, -1024, 3071, "HU", "the tissue level is the histogram mode in [tissue_lo_hu, tissue_hi_hu] (epicardial fat)"),
+      float_param("tissue_hi_hu", 60, -1024, 3071, "HU", "upper end of the tissue-level search"),
+      float_param("lumen_lo_hu", 150, -1024, 3071, "HU", "the lumen level is the histogram mode in [lumen_lo_hu, 1000] (contrast blood)"),
+      float_param("threshold_fraction", 0.5, 0.05, 0.95, "", "lumen mask: I >= tissue + fraction (lumen - tissue)"),
+      float_param("calcium_factor", 0.1, 0.05, 5, "", "calcium: I >= lumen + factor (lumen - tissue), globally and per cross-section"),
+      float_param("max_diameter_mm", 6, 1, 50, "mm", "structures wider than this (aorta, chambers) are not coronaries"),
+      float_param("mask_smooth_mm", 0.4, 0, 3, "mm", "Gaussian smoothing before the lumen threshold (noise in soft tissue)"),
+      float_param("min_component_mm3", 4, 0, 1e6, "mm^3", "smaller lumen components are noise"),
+      float_param("min_branch_mm", 4, 0.5, 100, "mm", "a shorter path (plus the radius where it joins) is a spur, not a branch"),
+      float_param("max_gap_mm", 10, 0, 50, "mm", "ends of the lumen mask that point at each other within this are bridged (occlusions)"),
+      float_param("smooth_mm", 0.6, 0, 5, "mm", "Gaussian smoothing of the centreline along its arc"),
+      float_param("step_mm", 0.25, 0.05, 2, "mm", "centreline point spacing"),
+      float_param("min_contrast_fraction", 0.5, 0, 1, "", "branches whose centre-to-surroundings contrast is below this share of the scan's lumen-tissue contrast are not coronaries"),
+      float_param("disc_margin_mm", 1.5, 0.2, 5, "mm", "cross-section disc radius: local radius + margin (holds the blurred lumen)"),
+      float_param("ring_mm", 1.0, 0.2, 5, "mm", "width of the background ring outside the disc"),
+      float_param("sample_mm", 0.1, 0.02, 1, "mm", "cross-section sampling step"),
+      float_param("calcium_rim_mm", 1.0, 0, 3, "mm", "samples this close to calcium (the blooming rim) are not lumen"),
+      float_param("plaque_hu", 40, -200, 300, "HU", "non-calcified plaque level: the lumen model discounts it (20-80 HU typical)"),
+      float_param("section_smooth_mm", 0.3, 0, 2, "mm", "2-D Gaussian smoothing of a cross-section before the calcium and blooming tests"),
+      float_param("bloom_sigmas", 3, 0.5, 20, "", "samples brighter than the lumen level by this many noise sigmas are calcium blooming, not lumen"),
+      float_param("reference_window_mm", 8, 1, 50, "mm", "half window of the robust reference-diameter fit"),
+      float_param("healthy_drop", 0.12, 0.05, 0.9, "", "points narrower than (1 - drop) d_ref do not fit the reference"),
+      float_param("degree_smooth_mm", 0.3, 0, 5, "mm", "Gaussian smoothing of the degree along the arc"),
+      float_param("end_margin_mm", 1.0, 0, 10, "mm", "no degree at branch ends (the reference is one-sided there)"),
+      float_param("run_threshold", 0.25, 0, 1, "", "a lesion extends over the points with degree >= this"),
+      float_param("merge_gap_mm", 1.0, 0, 20, "mm", "lesion runs closer than this are one lesion"),
+      float_param("min_degree", 0.3, 0, 1, "", "lesions with a lower peak degree are not listed"),
+      float_param("T_constrict", 0.45, 0, 1, "", "a lesion is significant at this degree (chosen on test9); the map's detection threshold"),
+      float_list_param("seeds_mm", {}, std::nullopt, std::nullopt, "mm", "optional x,y,z seed points (patient frame): only trees through them"),
+  };
+}
+
+LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfileParams& p) {
+  require_finite(ct, "input volume");
+  LumenProfileResult r;
+  r.map = ct.like<float>(0.f);
+  r.model = estimate_intensity_model(ct, p.intensity);
+  if (!r.model.lumen_found) {
+    r.notes.push_back(r.model.note);
+    return r;
+  }
+  const CoronaryMask mask = coronary_mask(ct, r.model, p.mask);
+  r.tree = extract_centrelines(mask.lumen, mask.wide, p.centrelines);
+  keep_seeded(r.tree, p.seeds_mm);
+  if (r.tree.branches.empty()) {
+    r.notes.push_back("no vessel found: no tubular structure narrower than max_diameter_mm");
+    return r;
+  }
+  const size_t nb = r.tree.branches.size();
+  r.profiles.resize(nb);
+  // Junction zones: a side branch's cross-sections hold its parent's lumen until they
+  // are clear of it, and the parent's hold the side branch's near where it leaves.
+  auto local_radius = [](const Branch& b, size_t k) {
+    double r = 0;
+    for (size_t j = k; j < std::min(b.points.size(), k + 20); ++j) r = std::max(r, b.points[j].radius_mm);
+    return r;
+  };
+  std::vector<std::vector<uint8_t>> junction(nb);
+  std::vector<double> excluded(nb, 0.0);
+  for (size_t b = 0; b < nb; ++b) junction[b].assign(r.tree.branches[b].points.size(), 0);
+  for (size_t b = 0; b < nb; ++b) {
+    const Branch& br = r.tree.branches[b];
+    if (br.parent < 0 || br.points.empty()) continue;
+    const Branch& parent = r.tree.branches[br.parent];
+    const double margin = p.cross_section.disc_margin_mm;
+    const double child_r = local_radius(br, 0), parent_r = parent.points[br.parent_point].radius_mm;
+    excluded[b] = parent_r + child_r + margin;
+    const double at = parent.points[br.parent_point].arc_mm, zone = child_r + margin;
+    for (size_t k = 0; k < parent.points.size(); ++k)
+      if (std::abs(parent.points[k].arc_mm - at) <= zone) junction[br.parent][k] = 1;
+  }
+  tbb::parallel_for(size_t{0}, nb, [&](size_t b) {
+    const Branch& br = r.tree.branches[b];
+    r.profiles[b] = branch_profile(br, measure_cross_sections(ct, br, p.cross_section), excluded[b], false,
+                                   junction[b], p.lesions);
+  });
+  drop_low_contrast(r, p.min_contrast_fraction);
+  for (size_t b = 0; b < r.tree.branches.size(); ++b) {
+    for (Lesion& l : find_lesions(r.tree.branches[b], r.profiles[b], p.lesions)) {
+      l.id = static_cast<int>(r.lesions.size()) + 1;
+      paint_lesion(r.map, r.tree.branches[b], r.profiles[b], l);
+      r.lesions.push_back(l);
+    }
+  }
+  return r;
+}
+
+namespace {
+
+class LumenProfileMeasure : public Measure {
+ public:
+  explicit LumenProfileMeasure(const ParamSet& s) : p_(LumenProfileParams::from(s)) {}
+  Volume<float> run(const Volume<float>& image, MeasureContext&) const override { return detect_lesions(image, p_).map; }
+
+ private:
+  LumenProfileParams p_;
+};
+
+}  // namespace
+
+STENOMAP_REGISTER_PLUGIN(lumen_profile,
+                         (PluginInfo{PluginKind::Measure, "lumen_profile",
+                                     "lumen-profile stenosis detector: centrelines, cross-sectional lumen area, robust "
+                                     "reference diameter, degree 1 - d/d_ref on lesion voxels",
+                                     lumen_profile_params()}),
+                         MeasureFactory([](const ParamSet& p) { return std::make_unique<LumenProfileMeasure>(p); }));
+
+}  // namespace stenomap

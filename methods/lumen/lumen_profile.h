@@ -1,0 +1,44 @@
+#pragma once
+// The lumen-profile stenosis detector (docs/lumen-profile.md): volume -> intensity
+// model -> coronary mask -> centreline tree -> cross-sectional lumen areas -> reference
+// diameters -> degree -> lesions -> a [0,1] map of the lesions (the degree over each
+// lesion's lumen and wall), for the `stenosis` TF, the scorers and the renderer.
+#include <string>
+#include <vector>
+
+#include "framework/registry/parameter.h"
+#include "framework/volume/volume.h"
+#include "methods/lumen/centreline_tree.h"
+#include "methods/lumen/coronary_mask.h"
+#include "methods/lumen/cross_section.h"
+#include "methods/lumen/intensity_model.h"
+#include "methods/lumen/lesions.h"
+
+namespace stenomap {
+
+struct LumenProfileParams {
+  IntensityModelParams intensity;
+  CoronaryMaskParams mask;
+  CentrelineParams centrelines;
+  CrossSectionParams cross_section;
+  LesionParams lesions;
+  double min_contrast_fraction = 0;            // a branch's median centre - ring contrast, of lumen - tissue
+  std::vector<std::array<double, 3>> seeds_mm;  // keep only trees within 3 mm of one
+
+  static LumenProfileParams from(const ParamSet& p);
+};
+
+struct LumenProfileResult {
+  IntensityModel model;
+  CentrelineTree tree;
+  std::vector<BranchProfile> profiles;  // one per branch
+  std::vector<Lesion> lesions;
+  Volume<float> map;                    // [0,1]: the degree on lesion voxels
+  std::vector<std::string> notes;       // e.g. "no vessel found"
+};
+
+LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfileParams& p);
+
+ParamSchema lumen_profile_params();
+
+}  // namespace stenomap

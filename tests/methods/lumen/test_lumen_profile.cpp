@@ -1,0 +1,149 @@
+// The lumen-profile detector on phantoms with known geometry.
+#include <catch2/catch.hpp>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "framework/registry/registry.h"
+#include "methods/lumen/intensity_model.h"
+#include "methods/lumen/lesion_files.h"
+#include "methods/lumen/lumen_profile.h"
+#include "phantoms/phantom.h"
+
+using namespace stenomap;
+
+namespace {
+
+LumenProfileParams defaults(std::vector<std::string> set = {}) {
+  return LumenProfileParams::from(Registry::instance().resolve(PluginKind::Measure, "lumen_profile", set));
+}
+
+double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+}
+
+}  // namespace
+
+TEST_CASE("three straight tubes: one lesion per stenosis, at its centre, ordered by degree, with the reference diameter",
+          "[lumen]") {
+  // Figure 3.5's tubes (3.5 mm, 50/70/90 %, 6 mm cosine stenoses, PSF 0.4 mm) with
+  // CT-like noise, in fat. Along-vessel blur fills the throat: with the PSF alone a 90 %
+  // cosine stenosis of 6 mm reads 85 % (E[u^2] over the PSF), and near occlusion 1 % of
+  // the reference area moves the degree by ~4 points, so the degree is held to 0.2 here
+  // (docs/lumen-profile.md, "Known limits").
+  const PhantomDataset d =
+      generate_phantoms("three_stenoses", 1, {"length_mm=40", "noise_hu=20", "background_hu=-100"}).front();
+  const LumenProfileParams p = defaults();
+  const LumenProfileResult r = detect_lesions(d.image, p);
+  REQUIRE(r.tree.branches.size() == 3);
+  REQUIRE(r.lesions.size() == 3);
+  std::vector<double> found;
+  for (const auto& s : d.meta["stenoses"]) {
+    const std::array<double, 3> c{s["centre_mm"][0], s["centre_mm"][1], s["centre_mm"][2]};
+    const Lesion* best = nullptr;
+    for (const Lesion& l : r.lesions)
+      if (!best || distance(l.centre_mm, c) < distance(best->centre_mm, c)) best = &l;
+    const double truth = s["obstruction_percent"].get<double>() / 100.0;
+    INFO("stenosis " << truth << " found " << best->degree << " at " << distance(best->centre_mm, c) << " mm");
+    CHECK(distance(best->centre_mm, c) < 1.5);
+    CHECK(std::abs(best->degree - truth) < 0.2);
+    CHECK(best->reference_diameter_mm == Approx(3.5).epsilon(0.12));
+    CHECK(best->plaque == "noncalcified");
+    if (truth >= 0.7) CHECK(best->significant);
+    found.push_back(best->degree);
+  }
+  REQUIRE(found.size() == 3);
+  CHECK(found[0] < found[1]);
+  CHECK(found[1] < found[2]);
+}
+
+TEST_CASE("the lesion map holds the degree on the lesions only and its threshold finds the severe ones", "[lumen]") {
+  const PhantomDataset d = generate_phantoms("three_stenoses", 1, {"length_mm=40", "background_hu=-100"}).front();
+  const LumenProfileParams p = defaults();
+  const LumenProfileResult r = detect_lesions(d.image, p);
+  const float T = static_cast<float>(p.lesions.significant_degree);
+  float peak = 0;
+  size_t outside = 0, above = 0;
+  for (size_t i = 0; i < r.map.voxels(); ++i) {
+    peak = std::max(peak, r.map[i]);
+    if (r.map[i] >= T) {
+      ++above;
+      outside += d.truth[i] == 0;
+    }
+  }
+  CHECK(peak <= 1.0f);
+  REQUIRE(above > 0);
+  CHECK(double(outside) / above < 0.5);  // mostly on the truth regions (lumen and plaque of the stenosis)
+  // Labels 1..3 are the 50, 70 and 90 % stenoses: each carries a lesion; 70 and 90 % reach T.
+  for (int label = 1; label <= 3; ++label) {
+    float best = 0;
+    for (size_t i = 0; i < r.map.voxels(); ++i)
+      if (d.truth[i] == label) best = std::max(best, r.map[i]);
+    INFO("label " << label << " map peak " << best);
+    CHECK(best >= 0.3f);
+    if (label >= 2) CHECK(best >= T);
+  }
+}
+
+TEST_CASE("a calcified 70 % stenosis is found, significant, and classed calcified", "[lumen]") {
+  const PhantomDataset calcified = generate_phantoms("three_stenoses", 1,
+      {"length_mm=40", "background_hu=-100", "noise_hu=20", "plaque=calcified", "obstructions=0.7"}).front();
+  const LumenProfileResult r = detect_lesions(calcified.image, defaults());
+  REQUIRE(r.lesions.size() == 1);
+  CHECK(r.lesions[0].significant);
+  CHECK(r.lesions[0].plaque == "calcified");
+}
+
+TEST_CASE("no vessel: an empty lesion list and a note, not an error", "[lumen][bad-input]") {
+  Geometry g;
+  g.size = {40, 40, 30};
+  g.spacing = {0.4, 0.4, 0.5};
+  Volume<float> fat(g, -100.f);
+  for (size_t i = 0; i < fat.voxels(); ++i) fat[i] += static_cast<float>(static_cast<int>(i * 2654435761u % 61) - 30);
+  const LumenProfileResult r = detect_lesions(fat, defaults());
+  CHECK(r.lesions.empty());
+  CHECK(r.tree.branches.empty());
+  REQUIRE(!r.notes.empty());
+  CHECK(lesions_document(r)["lesions"].empty());
+}
+
+TEST_CASE("NaN voxels are a clean error; a volume not in HU gets a warning naming the fix", "[lumen][bad-input]") {
+  const PhantomDataset d = generate_phantoms("three_stenoses", 1, {"length_mm=20", "background_hu=-100"}).front();
+  Volume<float> bad = d.image.clone();
+  bad[bad.voxels() / 2] = std::numeric_limits<float>::quiet_NaN();
+  CHECK_THROWS_WITH(detect_lesions(bad, defaults()), Catch::Contains("NaN") || Catch::Contains("finite"));
+  CHECK(hu_warning(d.image).empty());
+  Volume<float> shifted = d.image.clone();
+  for (float& v : shifted) v += 1024.f;
+  CHECK_THAT(hu_warning(shifted), Catch::Contains("HU") && Catch::Contains("1024"));
+}
+
+TEST_CASE("seed points keep only the trees through them", "[lumen]") {
+  const PhantomDataset d = generate_phantoms("three_stenoses", 1, {"length_mm=40", "background_hu=-100"}).front();
+  const LumenProfileResult all = detect_lesions(d.image, defaults());
+  REQUIRE(all.tree.branches.size() == 3);
+  const auto& p = all.tree.branches[1].points[all.tree.branches[1].points.size() / 2].position_mm;
+  const LumenProfileResult one = detect_lesions(d.image, defaults({fmt::format("seeds_mm={},{},{}", p[0], p[1], p[2])}));
+  REQUIRE(one.tree.branches.size() == 1);
+  CHECK(one.lesions.size() == 1);
+  CHECK(distance(one.tree.branches[0].points[one.tree.branches[0].points.size() / 2].position_mm, p) < 1.0);
+}
+
+TEST_CASE("files: CSV rows per lesion and per centreline point, a Slicer curve per branch", "[lumen]") {
+  const PhantomDataset d = generate_phantoms("three_stenoses", 1, {"length_mm=30", "background_hu=-100"}).front();
+  const LumenProfileResult r = detect_lesions(d.image, defaults());
+  const std::string csv = lesions_csv(r);
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == static_cast<long>(r.lesions.size()) + 1);
+  size_t points = 0;
+  for (const auto& b : r.tree.branches) points += b.points.size();
+  const std::string cl = centrelines_csv(r);
+  CHECK(std::count(cl.begin(), cl.end(), '\n') == static_cast<long>(points) + 1);
+  const auto mk = slicer_markups(r.tree);
+  REQUIRE(mk["markups"].size() == r.tree.branches.size());
+  CHECK(mk["markups"][0]["type"] == "Curve");
+  CHECK(mk["markups"][0]["coordinateSystem"] == "LPS");
+  CHECK(mk["markups"][0]["controlPoints"].size() == r.tree.branches[0].points.size());
+}
