@@ -113,6 +113,16 @@ nlohmann::json describe_dataset(const Scene& scene, const SceneSampler& sampler,
   j["stenoses"] = nlohmann::json::array();
   for (size_t k = 0; k < scene.stenoses.size(); ++k)
     j["stenoses"].push_back(describe_stenosis(scene, sampler, k, plaque_voxels[k], calcium_voxels[k]));
+  // Calcified nodules in the wall that narrow nothing (spec key calcium_nodules): not
+  // stenoses; a lesion reported on one is a false positive.
+  j["calcium_nodules"] = nlohmann::json::array();
+  const std::string prefix = "calcium_nodule:";
+  for (const auto& b : scene.blobs)
+    if (b.name.rfind(prefix, 0) == 0)
+      j["calcium_nodules"].push_back({{"vessel", b.name.substr(prefix.size())},
+                                      {"centre_mm", {round_to(b.centre.x(), 3), round_to(b.centre.y(), 3), round_to(b.centre.z(), 3)}},
+                                      {"diameter_mm", 2 * b.radii.x()},
+                                      {"hu", b.hu}});
   return j;
 }
 

@@ -19,10 +19,11 @@ namespace {
 
 const std::vector<std::string> kDatasetKeys{"name",     "template", "size",     "spacing", "origin",
                                             "background_hu", "heart", "blobs", "tubes", "vessels",
-                                            "stenoses", "imaging",  "plaque", "contrast_hu"};
+                                            "stenoses", "imaging",  "plaque", "contrast_hu", "calcium_nodules"};
 const std::vector<std::string> kTubeKeys{"name", "parent", "parent_at", "centreline", "radius_mm", "lumen_hu", "segments"};
 const std::vector<std::string> kCentrelineKeys{"type", "from",    "to",    "points",       "start",        "axis",
                                                "radius_mm", "pitch_mm", "turns", "amplitude_mm", "wavelength_mm"};
+const std::vector<std::string> kNoduleKeys{"vessel", "segment", "at", "diameter_mm", "angle_deg"};
 const std::vector<std::string> kStenosisKeys{"vessel", "segment", "at", "obstruction", "length_mm",
                                              "profile", "eccentricity", "angle_deg", "plaque"};
 
@@ -47,6 +48,7 @@ class SpecParser {
     if (n["imaging"]) imaging(n["imaging"], s.imaging);
     if (n["plaque"]) plaque(n["plaque"], s.plaque);
     if (n["contrast_hu"]) set_contrast(s, r_.number(n["contrast_hu"], "contrast_hu", 150, 1000));
+    for (const auto& c : list(n, "calcium_nodules")) s.blobs.push_back(calcium_nodule(c, s));
     return s;
   }
 
@@ -258,6 +260,37 @@ class SpecParser {
       r_.fail(n, fmt::format("a {:g} mm stenosis centred {:.1f} mm along vessel '{}' does not fit in its {:.1f} mm", st.length_mm,
                              centre, st.vessel, length));
     return st;
+  }
+
+  // A calcified nodule in the wall that narrows nothing: a sphere of calcium whose centre
+  // lies 0.3 of its diameter outside the reference lumen, towards angle_deg around the
+  // centreline (the parallel-transported frame of the eccentric plaque); the lumen paints
+  // over it, so only its blooming reaches the lumen.
+  Blob calcium_nodule(const YAML::Node& n, const Scene& s) const {
+    r_.keys(n, "a calcium nodule", kNoduleKeys);
+    r_.require(n, "vessel", "a calcium nodule");
+    const std::string vessel = r_.text(n["vessel"], "vessel");
+    auto it = std::find_if(s.tubes.begin(), s.tubes.end(), [&](const Tube& t) { return t.name == vessel && t.of_interest; });
+    if (it == s.tubes.end()) r_.fail(n["vessel"], fmt::format("unknown vessel '{}'", vessel));
+    double at = n["at"] ? r_.number(n["at"], "at", 0, 1) : 0.5;
+    if (n["segment"]) {
+      const int id = static_cast<int>(r_.integer(n["segment"], "segment", 1, 65535));
+      const auto f = segment_fraction(*it, id, at);
+      if (!f) r_.fail(n["segment"], fmt::format("vessel '{}' has no segment {} in view", vessel, id));
+      at = *f;
+    }
+    const double d = n["diameter_mm"] ? r_.number(n["diameter_mm"], "diameter_mm", 0.3, 10) : 1.5;
+    const double angle = (n["angle_deg"] ? r_.number(n["angle_deg"], "angle_deg", -360, 360) : 0.0) * M_PI / 180;
+    const auto frames = transport_frames(it->centreline);
+    const size_t k = std::min(it->centreline.size() - 1, static_cast<size_t>(std::llround(at * (it->centreline.size() - 1))));
+    const double radius = it->radius_start + at * (it->radius_end - it->radius_start);
+    const Vec3 dir = std::cos(angle) * frames[k].n1 + std::sin(angle) * frames[k].n2;
+    Blob b;
+    b.name = "calcium_nodule:" + vessel;
+    b.centre = it->centreline[k] + (radius + 0.3 * d) * dir;
+    b.radii = Vec3(d / 2, d / 2, d / 2);
+    b.hu = s.plaque.calcium_hu;
+    return b;
   }
 
   void imaging(const YAML::Node& n, Imaging& im) const {

@@ -132,3 +132,41 @@ TEST_CASE("contrast_hu rescales the enhancement of the whole blood pool", "[phan
   CHECK(low.heart->myocardium_hu == plain.heart->myocardium_hu);
   CHECK(low.blobs[0].hu < plain.blobs[0].hu);
 }
+
+TEST_CASE("a calcium nodule brightens the wall beside the lumen and changes neither the vessel mask nor the truth",
+          "[phantoms][spec]") {
+  test::TempDir t;
+  const std::string base = R"(name: tube
+size: [40, 40, 60]
+spacing: [0.4, 0.4, 0.5]
+imaging: {noise_hu: 0, blur_mm: 0}
+vessels:
+  - name: V
+    centreline: {type: straight, from: [8, 8, 1], to: [8, 8, 29]}
+    radius_mm: 1.5
+    segments: [{id: 1, name: V}]
+stenoses:
+  - {vessel: V, at: 0.3, obstruction: 0.6, length_mm: 4}
+)";
+  test::write_file(t / "plain.yaml", base);
+  test::write_file(t / "nodule.yaml", base + "calcium_nodules:\n  - {vessel: V, at: 0.7, diameter_mm: 1.6, angle_deg: 0}\n");
+  const auto plain = generate_phantoms(t / "plain.yaml", 1).front();
+  const auto nodule = generate_phantoms(t / "nodule.yaml", 1).front();
+  size_t vessel_diff = 0, truth_diff = 0;
+  for (size_t i = 0; i < plain.vessel.voxels(); ++i) {
+    vessel_diff += plain.vessel[i] != nodule.vessel[i];
+    truth_diff += plain.truth[i] != nodule.truth[i];
+  }
+  CHECK(vessel_diff == 0);
+  CHECK(truth_diff == 0);
+  REQUIRE(nodule.meta["calcium_nodules"].size() == 1);
+  CHECK(plain.meta["calcium_nodules"].empty());
+  // Its centre lies 1.5 + 0.3 x 1.6 mm from the centreline, and is calcium there.
+  const auto& c = nodule.meta["calcium_nodules"][0]["centre_mm"];
+  const double off = std::hypot(c[0].get<double>() - 8, c[1].get<double>() - 8);
+  CHECK(off == Approx(1.5 + 0.48).margin(0.01));
+  const auto idx = nodule.image.geometry().to_index({c[0].get<double>(), c[1].get<double>(), c[2].get<double>()});
+  const int64_t x = std::llround(idx[0]), y = std::llround(idx[1]), z = std::llround(idx[2]);
+  CHECK(nodule.image(x, y, z) == Approx(750));  // plaque.calcium_hu, no PSF here
+  CHECK(plain.image(x, y, z) < 100);
+}
