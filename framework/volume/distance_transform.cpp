@@ -42,27 +42,45 @@ void squared_distance_1d(const float* f, float* d, int64_t n, double h, std::vec
   }
 }
 
-// In place along one axis of a volume of squared distances.
+// In place along one axis of a volume of squared distances. Along y and z, lines that
+// are neighbours in x are transformed kBlock at a time, so that every read and write of
+// the volume touches kBlock contiguous floats (strided single lines thrash the cache).
+constexpr int64_t kBlock = 16;
+
 void pass(Volume<float>& sq, int axis) {
   const auto& g = sq.geometry();
+  const int64_t nx = g.size[0], ny = g.size[1], nz = g.size[2];
   const int64_t n = g.size[axis];
-  const int64_t stride = axis == 0 ? 1 : axis == 1 ? g.size[0] : g.size[0] * g.size[1];
-  const int64_t a = axis == 0 ? g.size[1] : g.size[0];
-  const int64_t b = axis == 2 ? g.size[1] : g.size[2];
-  tbb::parallel_for(int64_t{0}, b, [&](int64_t ib) {
-    std::vector<float> f(n), d(n);
+  const double h = g.spacing[axis];
+  if (axis == 0) {
+    tbb::parallel_for(int64_t{0}, ny * nz, [&](int64_t row) {
+      std::vector<float> f(n), d(n);
+      std::vector<int64_t> v(n);
+      std::vector<double> z(n + 1);
+      float* p = sq.data() + row * nx;
+      std::copy(p, p + n, f.begin());
+      squared_distance_1d(f.data(), d.data(), n, h, v, z);
+      std::copy(d.begin(), d.end(), p);
+    });
+    return;
+  }
+  const int64_t stride = axis == 1 ? nx : nx * ny;
+  const int64_t outer = axis == 1 ? nz : ny;              // the other axis besides x
+  const int64_t outer_stride = axis == 1 ? nx * ny : nx;
+  const int64_t blocks = (nx + kBlock - 1) / kBlock;
+  tbb::parallel_for(int64_t{0}, outer * blocks, [&](int64_t job) {
+    const int64_t o = job / blocks, x0 = (job % blocks) * kBlock, w = std::min(kBlock, nx - x0);
+    std::vector<float> f(n * kBlock), d(n), line(n);
     std::vector<int64_t> v(n);
     std::vector<double> z(n + 1);
-    for (int64_t ia = 0; ia < a; ++ia) {
-      int64_t base;
-      if (axis == 0) base = g.size[0] * (ia + g.size[1] * ib);
-      else if (axis == 1) base = ia + g.size[0] * g.size[1] * ib;
-      else base = ia + g.size[0] * ib;
-      float* p = sq.data() + base;
-      for (int64_t i = 0; i < n; ++i) f[i] = p[i * stride];
-      squared_distance_1d(f.data(), d.data(), n, g.spacing[axis], v, z);
-      for (int64_t i = 0; i < n; ++i) p[i * stride] = d[i];
+    float* base = sq.data() + o * outer_stride + x0;
+    for (int64_t i = 0; i < n; ++i) std::copy(base + i * stride, base + i * stride + w, f.begin() + i * kBlock);
+    for (int64_t b = 0; b < w; ++b) {
+      for (int64_t i = 0; i < n; ++i) line[i] = f[i * kBlock + b];
+      squared_distance_1d(line.data(), d.data(), n, h, v, z);
+      for (int64_t i = 0; i < n; ++i) f[i * kBlock + b] = d[i];
     }
+    for (int64_t i = 0; i < n; ++i) std::copy(f.begin() + i * kBlock, f.begin() + i * kBlock + w, base + i * stride);
   });
 }
 

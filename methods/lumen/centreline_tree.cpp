@@ -289,16 +289,10 @@ void draw_bridge(Volume<uint8_t>& mask, const Vec& a, const Vec& b) {
 
 }  // namespace
 
-CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume<uint8_t>& wide,
+CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume<float>& to_wide,
                                    const CentrelineParams& p) {
   CentrelineTree tree;
   const Geometry& g = lumen_in.geometry();
-  Volume<float> to_wide;
-  if (!wide.empty()) {
-    bool any = false;
-    for (uint8_t v : wide) any |= v != 0;
-    if (any) to_wide = distance_to_mask_mm(wide);
-  }
   Volume<uint8_t> lumen = lumen_in.clone();
   Volume<float> depth = distance_to_background_mm(lumen);
   std::vector<Traced> traced = trace_all(lumen, depth, to_wide, p);

@@ -50,8 +50,9 @@ struct CentrelineTree {
   int bridges = 0;
 };
 
-// `wide` (may be empty): structures the coronaries leave (aorta), for the roots.
-CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen, const Volume<uint8_t>& wide,
+// `to_wide_mm` (may be empty): distance to the structures the coronaries leave (aorta),
+// for the roots.
+CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen, const Volume<float>& to_wide_mm,
                                    const CentrelineParams& p);
 
 }  // namespace stenomap

@@ -57,12 +57,15 @@ CoronaryMask coronary_mask(const Volume<float>& ct, const IntensityModel& model,
   for (size_t i = 0; i < core.voxels(); ++i) any_core |= (core[i] = depth[i] > max_radius) != 0;
   m.wide = m.lumen.like<uint8_t>();
   if (any_core) {
-    const Volume<float> to_core = distance_to_mask_mm(core);
-    for (size_t i = 0; i < core.voxels(); ++i)
-      if (m.lumen[i] && to_core[i] <= max_radius + 1.0) {
+    m.to_wide_mm = distance_to_mask_mm(core);
+    for (size_t i = 0; i < core.voxels(); ++i) {
+      float& d = m.to_wide_mm[i];
+      if (m.lumen[i] && d <= max_radius + 1.0) {
         m.wide[i] = 1;
         m.lumen[i] = 0;
       }
+      d = std::max(0.f, d - static_cast<float>(max_radius + 1.0));
+    }
   }
   const auto& s = ct.geometry().spacing;
   const double voxel_mm3 = s[0] * s[1] * s[2];

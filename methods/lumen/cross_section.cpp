@@ -186,7 +186,7 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
     const double contrast = std::max(L[k] - B[k], 1.0);
     cs.calcium_hu = L[k] + p.calcium_factor * contrast;
     // Brighter than the lumen beyond its (smoothed) noise: calcium or its blooming.
-    const double bright_hu = std::min(cs.calcium_hu, L[k] + p.bloom_sigmas * noise);
+    const double bright_hu = std::min(cs.calcium_hu, L[k] + p.bright_factor * contrast);
     const SampledDisc g = sample_disc(ct, branch.points[k], R, p.sample_mm, p.smooth_mm);
     // Bright samples (calcium or blooming) and everything within calcium_rim_mm of one
     // are excluded: painted as discs on the grid. A bright region counts only when it
@@ -197,8 +197,9 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
       for (int i = 0; i < g.side; ++i) {
         if (g.radius(i, j) > R) continue;
         const double v = g.smooth[g.at(i, j)];
-        if (v >= cs.calcium_hu) cs.calcium_mm2 += h2;
-        bright[g.at(i, j)] = v >= bright_hu ? (v >= cs.calcium_hu ? 2 : 1) : 0;
+        // Calcium seeds on the raw samples (smoothing lowers a thin calcification's peak).
+        bright[g.at(i, j)] = v >= bright_hu ? (g.raw[g.at(i, j)] >= cs.calcium_hu ? 2 : 1) : 0;
+        if (bright[g.at(i, j)]) excluded[g.at(i, j)] = 1;  // brighter than blood is not this lumen
       }
     const int rim = static_cast<int>(std::floor(p.calcium_rim_mm / p.sample_mm));
     std::vector<int> stack, region;
@@ -222,6 +223,7 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
           }
         }
       }
+      cs.calcium_mm2 += region.size() * h2;
       for (int at : region) {
         const int i = at % g.side, j = at / g.side;
         for (int dj = -rim; dj <= rim; ++dj)
@@ -244,7 +246,7 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
         // The background of the sample's sector: myocardium on one side is not lumen.
         // A sector whose ring is brighter than soft tissue (a chamber, another vessel)
         // has no usable background there: it takes the level of soft tissue at most.
-        const double b = std::min(Bq[g.sector(i, j)][k], B[k] + kMaxSectorRise * contrast);
+        const double b = p.sector_background ? std::min(Bq[g.sector(i, j)][k], B[k] + kMaxSectorRise * contrast) : B[k];
         area += std::clamp((g.raw[at] - b) / std::max(L[k] - b, 1.0), -0.5, 1.0) * h2;
       }
     cs.area_mm2 = std::max(area, 0.0);

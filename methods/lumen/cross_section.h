@@ -16,12 +16,11 @@
 // is background there, fat on the other; a sector brighter than B + 0.4 (L - B), a
 // chamber or another vessel, is capped there),
 // where samples whose cross-section smoothed by smooth_mm (2-D Gaussian) is at or above
-// min(C, L + bloom_sigmas sigma_s) (sigma_s: the branch's robust noise of the smoothed
-// lumen; brighter than blood is calcium or its blooming), and those within
-// calcium_rim_mm of such a bright sample (the blurred tail of the calcium), count as 0:
-// calcium is not lumen. A bright region counts only when it holds calcium (smoothed >= C):
-// blood brighter than this lumen (a parent vessel, a chamber) is not calcium. The noise of f is zero-mean below the upper clip,
-// so A is unbiased where a [0, 1] clip is not (lumen-profile findings).
+// L + bright_factor (L - B) (several times the noise of the smoothed lumen) count as 0: brighter than this lumen's blood is calcium, its blooming, or another
+// bright structure, not this lumen. A bright region that holds calcium (smoothed >= C)
+// is the calcium and its blooming: it and everything within calcium_rim_mm of it (the
+// blurred tail) count as 0, and its area is the calcium area. Calcium seeds are raw
+// samples >= C (smoothing lowers a thin calcification's peak).
 #include <vector>
 
 #include "framework/volume/volume.h"
@@ -31,7 +30,8 @@ namespace stenomap {
 
 struct CrossSectionParams {
   double disc_margin_mm = 0, ring_mm = 0, sample_mm = 0;
-  double calcium_factor = 0, calcium_rim_mm = 0, bloom_sigmas = 0, smooth_mm = 0;
+  double calcium_factor = 0, calcium_rim_mm = 0, bright_factor = 0, smooth_mm = 0;
+  bool sector_background = true;
 };
 
 struct CrossSection {

@@ -110,8 +110,8 @@ LumenProfileParams LumenProfileParams::from(const ParamSet& s) {
   p.centrelines = {s.get_float("min_branch_mm"), s.get_float("max_gap_mm"), s.get_float("smooth_mm"),
                    s.get_float("step_mm")};
   p.cross_section = {s.get_float("disc_margin_mm"), s.get_float("ring_mm"), s.get_float("sample_mm"),
-                     s.get_float("calcium_factor"), s.get_float("calcium_rim_mm"), s.get_float("bloom_sigmas"),
-                     s.get_float("section_smooth_mm")};
+                     s.get_float("calcium_factor"), s.get_float("calcium_rim_mm"), s.get_float("bright_factor"),
+                     s.get_float("section_smooth_mm"), s.get_bool("sector_background")};
   p.lesions = {s.get_float("reference_window_mm"), s.get_float("healthy_drop"), s.get_float("degree_smooth_mm"),
                s.get_float("run_threshold"),       s.get_float("merge_gap_mm"), s.get_float("min_degree"),
                s.get_float("end_margin_mm"),       s.get_float("T_constrict"),  s.get_float("plaque_hu")};
@@ -129,7 +129,7 @@ ParamSchema lumen_profile_params() {
       float_param("tissue_hi_hu", 60, -1024, 3071, "HU", "upper end of the tissue-level search"),
       float_param("lumen_lo_hu", 150, -1024, 3071, "HU", "the lumen level is the histogram mode in [lumen_lo_hu, 1000] (contrast blood)"),
       float_param("threshold_fraction", 0.5, 0.05, 0.95, "", "lumen mask: I >= tissue + fraction (lumen - tissue)"),
-      float_param("calcium_factor", 0.1, 0.05, 5, "", "calcium: I >= lumen + factor (lumen - tissue), globally and per cross-section"),
+      float_param("calcium_factor", 0.25, 0.05, 5, "", "calcium: I >= lumen + factor (lumen - tissue), globally and per cross-section"),
       float_param("max_diameter_mm", 6, 1, 50, "mm", "structures wider than this (aorta, chambers) are not coronaries"),
       float_param("mask_smooth_mm", 0.4, 0, 3, "mm", "Gaussian smoothing before the lumen threshold (noise in soft tissue)"),
       float_param("min_component_mm3", 4, 0, 1e6, "mm^3", "smaller lumen components are noise"),
@@ -143,8 +143,9 @@ ParamSchema lumen_profile_params() {
       float_param("sample_mm", 0.1, 0.02, 1, "mm", "cross-section sampling step"),
       float_param("calcium_rim_mm", 1.0, 0, 3, "mm", "samples this close to calcium (the blooming rim) are not lumen"),
       float_param("plaque_hu", 40, -200, 300, "HU", "non-calcified plaque level: the lumen model discounts it (20-80 HU typical)"),
+      bool_param("sector_background", true, "background per 45-degree sector of the ring (a myocardium on one side), else one level"),
       float_param("section_smooth_mm", 0.3, 0, 2, "mm", "2-D Gaussian smoothing of a cross-section before the calcium and blooming tests"),
-      float_param("bloom_sigmas", 3, 0.5, 20, "", "samples brighter than the lumen level by this many noise sigmas are calcium blooming, not lumen"),
+      float_param("bright_factor", 0.1, 0.02, 2, "", "smoothed samples above lumen + factor (lumen - background) are calcium blooming or another bright structure, not lumen"),
       float_param("reference_window_mm", 8, 1, 50, "mm", "half window of the robust reference-diameter fit"),
       float_param("healthy_drop", 0.12, 0.05, 0.9, "", "points narrower than (1 - drop) d_ref do not fit the reference"),
       float_param("degree_smooth_mm", 0.3, 0, 5, "mm", "Gaussian smoothing of the degree along the arc"),
@@ -167,7 +168,7 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
     return r;
   }
   const CoronaryMask mask = coronary_mask(ct, r.model, p.mask);
-  r.tree = extract_centrelines(mask.lumen, mask.wide, p.centrelines);
+  r.tree = extract_centrelines(mask.lumen, mask.to_wide_mm, p.centrelines);
   keep_seeded(r.tree, p.seeds_mm);
   if (r.tree.branches.empty()) {
     r.notes.push_back("no vessel found: no tubular structure narrower than max_diameter_mm");

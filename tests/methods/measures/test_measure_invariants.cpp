@@ -20,7 +20,7 @@ float max_abs(const Volume<float>& v) {
 
 }  // namespace
 
-TEST_CASE("every measure is registered and the eight of issue 3 are there", "[measures][registry]") {
+TEST_CASE("the seed's measures, its published form and the vesselness baselines are registered", "[measures][registry]") {
   const auto names = measure_names();
   for (const char* n : {"line_similarity", "constriction", "stenosis_map", "stenosis_map_published", "frangi", "sato",
                         "jerman", "itk_objectness"})

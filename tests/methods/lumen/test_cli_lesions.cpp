@@ -1,0 +1,78 @@
+// stenomap lesions through the binary: its files, the map sidecar's T_constrict, and bad input.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "framework/io/image_io.h"
+#include "tests/support.h"
+
+using namespace stenomap;
+using namespace stenomap::test;
+
+TEST_CASE("stenomap lesions writes the lesion list, CSVs, a Slicer curve and a map whose sidecar holds T_constrict",
+          "[lumen][cli]") {
+  TempDir dir;
+  REQUIRE(run_cli("--quiet phantom three_stenoses -o " + dir.path.string() + " --set background_hu=-100 --set length_mm=30")
+              .exit_code == 0);
+  const auto r = run_cli("--quiet lesions " + (dir / "three_stenoses.mha") + " -o " + (dir / "out/lesions.json") +
+                         " --map " + (dir / "out/map.mha"));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  for (const char* f : {"out/lesions.json", "out/lesions.csv", "out/lesions.centrelines.csv",
+                        "out/lesions.centrelines.mrk.json", "out/map.mha", "out/map.mha.json"})
+    CHECK(std::filesystem::exists(dir / f));
+  const auto doc = nlohmann::json::parse(read_file(dir / "out/lesions.json"));
+  CHECK(doc["lesions"].size() == 3);
+  CHECK(doc.contains("provenance"));
+  const auto side = nlohmann::json::parse(read_file(dir / "out/map.mha.json"));
+  CHECK(side["T_constrict"].get<double>() == Approx(doc["T_constrict"].get<double>()));
+  // The map is on the CT's grid and holds degrees in [0, 1].
+  const auto map = read_volume<float>(dir / "out/map.mha");
+  const auto ct = read_volume<float>(dir / "three_stenoses.mha");
+  CHECK(map.geometry().same_grid(ct.geometry()));
+  // `stenomap map --measure lumen_profile` makes the same map and the same threshold.
+  REQUIRE(run_cli("--quiet map " + (dir / "three_stenoses.mha") + " -o " + (dir / "map2.mha") + " --measure lumen_profile")
+              .exit_code == 0);
+  const auto map2 = read_volume<float>(dir / "map2.mha");
+  size_t differ = 0;
+  for (size_t i = 0; i < map.voxels(); ++i) differ += map[i] != map2[i];
+  CHECK(differ == 0);
+  CHECK(nlohmann::json::parse(read_file(dir / "map2.mha.json"))["T_constrict"].get<double>() ==
+        Approx(side["T_constrict"].get<double>()));
+}
+
+TEST_CASE("stenomap lesions: NaN is one error line and no output; not-HU data warns; no vessel is a note",
+          "[lumen][cli][bad-input]") {
+  TempDir dir;
+  REQUIRE(run_cli("--quiet phantom three_stenoses -o " + dir.path.string() + " --set background_hu=-100 --set length_mm=20")
+              .exit_code == 0);
+  auto ct = read_volume<float>(dir / "three_stenoses.mha");
+  Volume<float> nan = ct.clone();
+  nan[nan.voxels() / 3] = std::numeric_limits<float>::quiet_NaN();
+  write_volume(nan, dir / "nan.mha");
+  auto r = run_cli("--quiet lesions " + (dir / "nan.mha") + " -o " + (dir / "nan.json"));
+  CHECK(r.exit_code != 0);
+  CHECK(r.output.find("nan.mha") != std::string::npos);
+  CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+  CHECK_FALSE(std::filesystem::exists(dir / "nan.json"));
+
+  Volume<float> shifted = ct.clone();
+  for (float& v : shifted) v += 1024.f;
+  write_volume(shifted, dir / "shifted.mha");
+  r = run_cli("--quiet lesions " + (dir / "shifted.mha") + " -o " + (dir / "shifted.json"));
+  CHECK(r.exit_code == 0);
+  CHECK(r.output.find("warning") != std::string::npos);
+  CHECK(r.output.find("1024") != std::string::npos);
+
+  Volume<float> fat(ct.geometry(), -100.f);
+  write_volume(fat, dir / "fat.mha");
+  r = run_cli("--quiet lesions " + (dir / "fat.mha") + " -o " + (dir / "fat.json"));
+  INFO(r.output);
+  CHECK(r.exit_code == 0);
+  const auto doc = nlohmann::json::parse(read_file(dir / "fat.json"));
+  CHECK(doc["lesions"].empty());
+  CHECK(!doc["notes"].empty());
+}
