@@ -10,8 +10,10 @@
 #include "framework/config/experiment.h"
 #include "framework/io/image_io.h"
 #include "framework/registry/registry.h"
+#include "framework/render/egl_context.h"
 #include "framework/render/figure.h"
 #include "framework/util/atomic_file.h"
+#include "framework/util/conventions.h"
 #include "framework/util/error.h"
 #include "methods/measures/measure.h"
 #include "phantoms/phantom.h"
@@ -28,15 +30,21 @@ namespace {
 // The figure data: the phantoms and their maps, as `stenomap phantom` and `stenomap map` write them.
 void write_figure_data(const std::string& dir) {
   ensure_directory(dir);
-  ParamSet params = Registry::instance().resolve(PluginKind::Measure, "stenosis_map", {});
+  ParamSet params = Registry::instance().resolve(PluginKind::Measure, kDefaultMapMeasure, {});
   for (const char* name : {"three_stenoses", "coronary_tree"}) {
     for (auto& d : generate_phantoms(name, 1)) {
       write_phantom(d, dir);
       MeasureContext ctx;
-      write_volume(quantize_unit_interval(make_measure("stenosis_map", params)->run(d.image, ctx)),
+      write_volume(quantize_unit_interval(make_measure(kDefaultMapMeasure, params)->run(d.image, ctx)),
                    (fs::path(dir) / (d.name + ".map.mha")).string());
     }
   }
+}
+
+// The default detector's T_constrict (its declared default).
+double params_t_constrict() {
+  const ParamSet p = Registry::instance().resolve(PluginKind::Measure, kDefaultMapMeasure, {});
+  return p.has("T_constrict") ? p.get_float("T_constrict") : kDefaultTConstrict;
 }
 
 // A state of `stenomap view` on the coronary tree with its map (stenosis-based
@@ -48,7 +56,7 @@ std::string write_view_state(const std::string& data, const std::string& tf, con
   st.panel.map = fs::absolute(fs::path(data) / "coronary_tree.map.mha").string();
   st.panel.tf = render::read_paraview_preset(tf);
   st.panel.strategy = "stenosis";
-  st.panel.set = {{"delta", "0.4"}};
+  st.panel.set = {{"delta", "0.4"}, {"t_constrict", fmt::format("{:g}", params_t_constrict())}};
   st.panel.view.camera.azimuth_deg = 30;
   st.panel.view.camera.elevation_deg = 20;
   st.panel.view.width = st.panel.view.height = 384;
@@ -96,7 +104,10 @@ Command demo_command(CLI::App& parent) {
                 run.data_dir = data;
                 try {
                   fmt::print("figure: {}\n", render::render_figure(y.string(), figs, run));
-                } catch (const Error& e) {  // e.g. no EGL: fall back to the CPU ray caster
+                } catch (const Error& e) {
+                  // Only a missing GL/EGL falls back to the CPU ray caster; a YAML or data
+                  // error surfaces.
+                  if (e.subject() != render::kGlUnavailable) throw;
                   run.backend = render::Backend::Cpu;
                   fmt::print("figure: {} (CPU backend: {})\n", render::render_figure(y.string(), figs, run), e.reason());
                 }

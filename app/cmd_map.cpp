@@ -16,10 +16,10 @@
 namespace stenomap::cli {
 
 Command map_command(CLI::App& parent) {
-  auto* app = parent.add_subcommand("map", "Compute the stenosis map of a CT volume (in HU) with defaults that work on CCTA");
+  auto* app = parent.add_subcommand("map", "Compute the stenosis map of a CT volume (in HU): the lumen-profile lesion map, or the seed's stenosis map");
   set_example(app, "stenomap map ccta.nii.gz -o ccta.map.mha --u8 --set vessel_diameter_mm=3.0");
   struct Opts {
-    std::string in, out, config, measure = "stenosis_map";
+    std::string in, out, config, measure = kDefaultMapMeasure;
     std::vector<std::string> set;
     bool u8 = false;
   };
@@ -27,7 +27,7 @@ Command map_command(CLI::App& parent) {
   app->add_option("input", o->in, "CT volume in HU")->required();
   app->add_option("-o,--output", o->out, "Output map (.mha, .nrrd, .nii.gz)")->required();
   app->add_option("--config", o->config, "Experiment YAML whose pipeline section gives the measure and parameters");
-  app->add_option("--measure", o->measure, "stenosis_map (robust defaults), stenosis_map_published or lumen_profile")->capture_default_str();
+  app->add_option("--measure", o->measure, "lumen_profile (lesions, the default), stenosis_map (the seed's method, robust defaults) or stenosis_map_published")->capture_default_str();
   add_set_option(app, o->set);
   app->add_flag("--u8", o->u8, "Store the 8-bit map of §3.5 (0..255 for [0,1])");
   return {app, [o] {

@@ -52,6 +52,11 @@ std::array<int64_t, 3> parse_volume_size(const std::string& text);
 // "WxH" of an image, each in [lo, hi] pixels, from a --size option; a usage error otherwise.
 std::array<int, 2> parse_image_size(const std::string& text, int lo, int hi);
 
+// The detector `stenomap map` and the demo run unless told otherwise, and its detection
+// threshold (docs/method-notes.md, "The default detector"): lumen_profile won on the
+// held-out suites; `--measure stenosis_map` is the seed's method.
+inline constexpr const char* kDefaultMapMeasure = "lumen_profile";
+
 // Every subcommand's --help ends with an example.
 inline void set_example(CLI::App* app, const std::string& example) { app->footer("Example:\n  " + example); }
 

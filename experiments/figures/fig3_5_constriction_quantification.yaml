@@ -5,6 +5,9 @@
 #   stenomap phantom three_stenoses -o out/data
 #   stenomap map out/data/three_stenoses.mha -o out/data/three_stenoses.map.mha --u8
 #   stenomap figure experiments/figures/fig3_5_constriction_quantification.yaml --data out/data -o out/figures
+# The map is the default detector's (lumen_profile: the degree on lesion voxels), so the
+# stenosis panels classify at its T_constrict, 0.45 (`--measure stenosis_map` and
+# t_constrict 0.3 show the seed's map).
 title: "Figure 3.5-like: constriction quantification (50 %, 70 %, 90 % obstruction)"
 panel_size: [320, 320]
 backend: gl

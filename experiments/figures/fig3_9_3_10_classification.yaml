@@ -5,6 +5,9 @@
 #   stenomap phantom coronary_tree -o out/data
 #   stenomap map out/data/coronary_tree.mha -o out/data/coronary_tree.map.mha --u8
 #   stenomap figure experiments/figures/fig3_9_3_10_classification.yaml --data out/data -o out/figures
+# The map is the default detector's (lumen_profile: the degree on lesion voxels), so the
+# stenosis panels classify at its T_constrict, 0.45 (`--measure stenosis_map` and
+# t_constrict 0.3 show the seed's map).
 title: "Figures 3.9/3.10-like: conventional vs stenosis-based classification (coronary tree)"
 # Seen from above (elevation 89): the tree between the aortic root (bottom) and the
 # ventricle (top).
@@ -21,12 +24,12 @@ panels:
     map: coronary_tree.map.mha
     tf: ../tf/ccta_coronary.json
     strategy: stenosis
-    set: {delta: 1.0}
+    set: {delta: 1.0, t_constrict: 0.45}
     camera: [0, 89, 1.6]
   - caption: "(c) stenosis-based, delta = 0.4"
     volume: coronary_tree.mha
     map: coronary_tree.map.mha
     tf: ../tf/ccta_coronary.json
     strategy: stenosis
-    set: {delta: 0.4}
+    set: {delta: 0.4, t_constrict: 0.45}
     camera: [0, 89, 1.6]

@@ -1,5 +1,6 @@
 #pragma once
 // Shared by the renderer tests: small scenes, views, and the GL-against-CPU criterion.
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include "framework/render/renderer.h"
@@ -61,6 +62,17 @@ inline size_t non_background_pixels(const Image& img, Rgb bg) {
     for (int x = 0; x < img.width; ++x) {
       const uint8_t* p = img.pixel(x, y);
       if (p[0] != to_unorm8(bg.r) || p[1] != to_unorm8(bg.g) || p[2] != to_unorm8(bg.b)) ++n;
+    }
+  return n;
+}
+
+// Pixels in the constriction colour's hue (blue dominates: b > 2 max(r, g) and b > 60).
+inline size_t constriction_coloured_pixels(const Image& img) {
+  size_t n = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const uint8_t* p = img.pixel(x, y);
+      if (p[2] > 60 && p[2] > 2 * std::max(p[0], p[1])) ++n;
     }
   return n;
 }

@@ -149,4 +149,8 @@ TEST_CASE("the shipped three-stenosis figures render end to end from stenomap ph
   ImageDifference d = compare(delta_1, delta_03);
   INFO("delta 1.0 against 0.3: " << d.describe());
   CHECK(d.mean_abs > 1.0 / 255);  // the modulation makes the lumen visibly more transparent
+  // The default map marks the stenoses: the stenosis-based panels show the constriction
+  // colour (the seed's map showed none there).
+  CHECK(test::constriction_coloured_pixels(delta_1) > 50);
+  CHECK(test::constriction_coloured_pixels(crop(fig, 8, 40, 320, 320)) == 0);  // (a) conventional: no blue
 }
