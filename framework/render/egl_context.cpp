@@ -20,7 +20,7 @@ bool has_extension(const char* list, const char* name) {
   return false;
 }
 
-[[noreturn]] void fail(const std::string& why) { throw runtime_error("OpenGL (EGL, headless)", why); }
+[[noreturn]] void fail(const std::string& why) { throw runtime_error(kGlUnavailable, why); }
 
 // A display on a hardware EGL device, or EGL_NO_DISPLAY.
 EGLDisplay hardware_display(const char* client_extensions) {

@@ -8,6 +8,10 @@
 
 namespace stenomap::render {
 
+// The subject of every error that says OpenGL or EGL cannot be had here: callers that may
+// fall back to the CPU ray caster test for it, and let every other error surface.
+inline constexpr const char* kGlUnavailable = "OpenGL (EGL, headless)";
+
 class EglContext {
  public:
   // A runtime error with one clear line when there is no EGL or no OpenGL 4.5.

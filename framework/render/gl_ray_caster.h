@@ -1,6 +1,6 @@
 #pragma once
 // The OpenGL backend: one full-screen fragment shader per frame into an RGBA8 framebuffer
-// object. The program is the core (ray_cast.glsl, embedded) with the strategy's uniforms,
+// object. The program is the core (core_header and core_main in gl_ray_caster.cpp) with the strategy's uniforms,
 // samplers and classify() spliced in, so a new strategy never edits the core.
 #include <memory>
 
