@@ -44,13 +44,6 @@ double seconds(F f) {
 
 }  // namespace
 
-std::array<int64_t, 3> parse_volume_size(const std::string& s) {
-  std::array<int64_t, 3> n{};
-  if (std::sscanf(s.c_str(), "%ldx%ldx%ld", &n[0], &n[1], &n[2]) != 3 || n[0] < 8 || n[1] < 8 || n[2] < 8)
-    throw usage_error("--size", "expected NxNxN with every N >= 8, got '" + s + "'");
-  return n;
-}
-
 Command bench_hessian_command(CLI::App& parent) {
   auto* app = bench_group(parent)->add_subcommand("hessian", "Time our Hessian + eigenvalues against ITK's (same volume, same threads)");
   set_example(app, "stenomap bench hessian --size 256x256x128 --sigma 0.875 --json out/bench/hessian.json");

@@ -73,15 +73,6 @@ int run_render(const RenderOptions& o) {
 
 }  // namespace
 
-std::array<int, 2> parse_image_size(const std::string& text, int lo, int hi) {
-  int w = 0, h = 0;
-  char x = 0, rest = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') || w < lo || h < lo ||
-      w > hi || h > hi)
-    throw usage_error("--size", fmt::format("expected WxH with {}..{} pixels each, found '{}'", lo, hi, text));
-  return {w, h};
-}
-
 Command render_command(CLI::App& parent) {
   auto* app = parent.add_subcommand("render", "Ray-cast a volume with a 1-D TF and a classification strategy to a PNG");
   set_example(app, "stenomap render ct.mha --map map.mha --tf experiments/tf/ccta_coronary.json --strategy stenosis --delta 0.3 -o out.png");

@@ -4,3 +4,11 @@
 function(stenomap_plugin_library name)
   add_library(${name} OBJECT ${ARGN})
 endfunction()
+
+# A plugin folder: every .cpp in it, globbed with CONFIGURE_DEPENDS, so adding a plugin is
+# one new file (its STENOMAP_REGISTER_PLUGIN registers it; the next build re-globs).
+function(stenomap_plugin_folder name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  list(SORT sources)
+  stenomap_plugin_library(${name} ${sources})
+endfunction()

@@ -1,0 +1,27 @@
+// The option parsers that several commands share (declared in command.h).
+#include <fmt/format.h>
+
+#include <cstdio>
+
+#include "app/command.h"
+#include "framework/util/error.h"
+
+namespace stenomap::cli {
+
+std::array<int64_t, 3> parse_volume_size(const std::string& s) {
+  std::array<int64_t, 3> n{};
+  if (std::sscanf(s.c_str(), "%ldx%ldx%ld", &n[0], &n[1], &n[2]) != 3 || n[0] < 8 || n[1] < 8 || n[2] < 8)
+    throw usage_error("--size", "expected NxNxN with every N >= 8, got '" + s + "'");
+  return n;
+}
+
+std::array<int, 2> parse_image_size(const std::string& text, int lo, int hi) {
+  int w = 0, h = 0;
+  char x = 0, rest = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') || w < lo || h < lo ||
+      w > hi || h > hi)
+    throw usage_error("--size", fmt::format("expected WxH with {}..{} pixels each, found '{}'", lo, hi, text));
+  return {w, h};
+}
+
+}  // namespace stenomap::cli
