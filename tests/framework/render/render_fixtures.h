@@ -66,13 +66,14 @@ inline size_t non_background_pixels(const Image& img, Rgb bg) {
   return n;
 }
 
-// Pixels in the constriction colour's hue (blue dominates: b > 2 max(r, g) and b > 60).
+// Pixels in the constriction colour C_constrict = (0, 0, 1), shaded: blue dominates
+// (b > 2 max(r, g) and b > 40).
 inline size_t constriction_coloured_pixels(const Image& img) {
   size_t n = 0;
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) {
       const uint8_t* p = img.pixel(x, y);
-      if (p[2] > 60 && p[2] > 2 * std::max(p[0], p[1])) ++n;
+      if (p[2] > 40 && p[2] > 2 * std::max(p[0], p[1])) ++n;
     }
   return n;
 }

@@ -19,17 +19,6 @@ std::shared_ptr<const ClassificationStrategy> stenosis(double delta, double t = 
 
 RenderScene scene_with(std::shared_ptr<const ClassificationStrategy> s) { return {tubes64().intensity, lumen_tf(), std::move(s)}; }
 
-// Blue-dominated pixels: the constriction colour C_constrict = (0, 0, 1) shaded.
-size_t constriction_pixels(const Image& img) {
-  size_t n = 0;
-  for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x) {
-      const uint8_t* p = img.pixel(x, y);
-      if (p[2] > 40 && p[2] > 2 * std::max(p[0], p[1])) ++n;
-    }
-  return n;
-}
-
 }  // namespace
 
 TEST_CASE("eq. 3.12: above T_constrict the colour is C_constrict, at or below it the TF colour") {
@@ -84,8 +73,8 @@ TEST_CASE("GL and CPU agree on stenosis-based classification") {
 TEST_CASE("delta = 0.3 shows more constriction-coloured pixels than delta = 1.0 on the three-stenosis scene") {
   for (Backend b : {Backend::Cpu, Backend::Gl}) {
     INFO(to_string(b));
-    size_t opaque = constriction_pixels(render_with(b, scene_with(stenosis(1.0)), small_view()));
-    size_t modulated = constriction_pixels(render_with(b, scene_with(stenosis(0.3)), small_view()));
+    size_t opaque = test::constriction_coloured_pixels(render_with(b, scene_with(stenosis(1.0)), small_view()));
+    size_t modulated = test::constriction_coloured_pixels(render_with(b, scene_with(stenosis(0.3)), small_view()));
     INFO("delta 1.0: " << opaque << " px, delta 0.3: " << modulated << " px");
     CHECK(modulated > opaque);
   }
