@@ -2,9 +2,11 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "app/command.h"
 #include "framework/util/error.h"
+#include "framework/util/results.h"
 
 namespace stenomap::cli {
 
@@ -22,6 +24,15 @@ std::array<int, 2> parse_image_size(const std::string& text, int lo, int hi) {
       w > hi || h > hi)
     throw usage_error("--size", fmt::format("expected WxH with {}..{} pixels each, found '{}'", lo, hi, text));
   return {w, h};
+}
+
+std::optional<double> sidecar_t_constrict(const std::string& map_path) {
+  const std::string sidecar = map_path + ".json";
+  if (map_path.empty() || !std::filesystem::exists(sidecar)) return std::nullopt;
+  const nlohmann::json j = read_json(sidecar);
+  if (!j.contains("T_constrict")) return std::nullopt;
+  if (!j["T_constrict"].is_number()) throw usage_error(sidecar, "expected T_constrict as a number in [0, 1]");
+  return j["T_constrict"].get<double>();
 }
 
 }  // namespace stenomap::cli

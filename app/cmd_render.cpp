@@ -1,12 +1,15 @@
 // stenomap render <volume>: one ray-cast image with a 1-D TF and a classification strategy.
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "app/command.h"
 #include "framework/render/number_list.h"
 #include "framework/render/paraview_preset.h"
 #include "framework/render/renderer.h"
 #include "framework/render/scene_inputs.h"
 #include "framework/io/image_io.h"
+#include "framework/registry/registry.h"
 #include "framework/util/atomic_file.h"
 #include "framework/util/error.h"
 
@@ -61,7 +64,13 @@ int run_render(const RenderOptions& o) {
   if (!o.selection.empty()) inputs.selection = read_volume<uint8_t>(o.selection);
   std::vector<std::string> assignments = o.assignments;
   if (o.delta) assignments.push_back(fmt::format("delta={}", *o.delta));
-  if (o.t_constrict) assignments.push_back(fmt::format("t_constrict={}", *o.t_constrict));
+  // T_constrict: the option, else the map's sidecar (the level its detector chose).
+  std::optional<double> t_constrict = o.t_constrict;
+  const PluginInfo* info = Registry::instance().find(PluginKind::TransferFunction, o.strategy);
+  const bool takes_t = info && std::any_of(info->params.begin(), info->params.end(),
+                                           [](const ParamSpec& s) { return s.name == "t_constrict"; });
+  if (!t_constrict && takes_t) t_constrict = sidecar_t_constrict(o.map);
+  if (t_constrict) assignments.push_back(fmt::format("t_constrict={}", *t_constrict));
   scene.strategy = make_strategy(o.strategy, assignments, inputs);
 
   auto renderer = make_renderer(backend);
@@ -83,7 +92,7 @@ Command render_command(CLI::App& parent) {
   app->add_option("--tf", o->tf, "1-D TF as a ParaView JSON preset (x in HU)")->required();
   app->add_option("--strategy", o->strategy, "Classification strategy: tf1d, stenosis, ... (see `stenomap list tf`)")->capture_default_str();
   app->add_option("--delta", o->delta, "stenosis: modulation base delta in [0,1], eq. (3.14)");
-  app->add_option("--t-constrict", o->t_constrict, "stenosis: threshold T_constrict in [0,1], eq. (3.12)");
+  app->add_option("--t-constrict", o->t_constrict, "stenosis: threshold T_constrict in [0,1], eq. (3.12) (default: the map's .json sidecar, else the strategy's)");
   add_set_option(app, o->assignments);
   app->add_option("--camera", o->camera, "Azimuth, elevation (degrees) and zoom")->type_name("AZ,EL,ZOOM")->capture_default_str();
   app->add_flag("--perspective", o->perspective, "Perspective projection (default: orthographic)");

@@ -72,7 +72,10 @@ void print_summary(const nlohmann::json& r) {
                r["froc"]["fp_limit"].get<double>(), ratio_text(r["froc"]["area"]));
 }
 
-int run_score(const ScoreOptions& o) {
+int run_score(ScoreOptions o) {
+  // The map's own detection threshold, when its sidecar records one.
+  if (!o.threshold)
+    if (const auto t = sidecar_t_constrict(o.map)) o.threshold = fmt::format("{}", *t);
   if (o.truth.empty() && o.segments.empty()) throw usage_error("score", "give --truth, or --segments with --grades");
   if (o.segments.empty() != o.grades.empty()) throw usage_error("--segments", "--segments and --grades go together");
   if (!o.froc_thresholds.empty() && o.truth.empty()) throw usage_error("--froc", "a FROC needs --truth");
@@ -134,7 +137,7 @@ Command score_command(CLI::App& parent) {
   app->add_option("--truth", o->truth, "Truth label volume (0 = background, 1..n = regions)")->type_name("FILE");
   app->add_option("--segments", o->segments, "Segment label volume (0 = none, id = segment)")->type_name("FILE");
   app->add_option("--grades", o->grades, "Reference grades JSON: {\"segments\": [{\"id\", \"reference_grade\"}]} (the phantom JSON) or {id: grade}")->type_name("JSON");
-  app->add_option("--threshold", o->threshold, "Detection threshold: a voxel is detected when map > T (default: T_constrict of the classification)")->type_name("T");
+  app->add_option("--threshold", o->threshold, "Detection threshold: a voxel is detected when map > T (default: the T_constrict of the map's .json sidecar, else of the classification)")->type_name("T");
   app->add_option("--connectivity", o->connectivity, "Region connectivity: 6, 18 or 26 (default 26)")->type_name("6|18|26");
   app->add_option("--min-size", o->min_size, "Drop detected regions smaller than this many voxels (default 1)")->type_name("N");
   app->add_option("--tolerance-mm", o->tolerance_mm, "A detection within this distance touches a truth region or segment (default 0)")->type_name("MM");

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,11 @@ std::array<int, 2> parse_image_size(const std::string& text, int lo, int hi);
 // threshold (docs/method-notes.md, "The default detector"): lumen_profile won on the
 // held-out suites; `--measure stenosis_map` is the seed's method.
 inline constexpr const char* kDefaultMapMeasure = "lumen_profile";
+
+// The detection threshold a map's sidecar (<map>.json, written by `stenomap map` and
+// `stenomap lesions --map`) records as T_constrict; nullopt when there is no sidecar or
+// it has none. `stenomap score` and `stenomap render` classify at it unless told a level.
+std::optional<double> sidecar_t_constrict(const std::string& map_path);
 
 // Every subcommand's --help ends with an example.
 inline void set_example(CLI::App* app, const std::string& example) { app->footer("Example:\n  " + example); }

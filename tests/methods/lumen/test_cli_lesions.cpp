@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <limits>
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "framework/io/image_io.h"
@@ -42,6 +43,14 @@ TEST_CASE("stenomap lesions writes the lesion list, CSVs, a Slicer curve and a m
   CHECK(differ == 0);
   CHECK(nlohmann::json::parse(read_file(dir / "map2.mha.json"))["T_constrict"].get<double>() ==
         Approx(side["T_constrict"].get<double>()));
+  // stenomap score classifies at the sidecar's level unless told one.
+  const auto s = run_cli("score " + (dir / "out/map.mha") + " --truth " + (dir / "three_stenoses.truth.mha"));
+  INFO(s.output);
+  REQUIRE(s.exit_code == 0);
+  CHECK(s.output.find(fmt::format("threshold {:g}", side["T_constrict"].get<double>())) != std::string::npos);
+  const auto s3 = run_cli("score " + (dir / "out/map.mha") + " --truth " + (dir / "three_stenoses.truth.mha") +
+                          " --threshold 0.3");
+  CHECK(s3.output.find("threshold 0.3 ") != std::string::npos);
 }
 
 TEST_CASE("stenomap lesions: NaN is one error line and no output; not-HU data warns; no vessel is a note",
