@@ -15,7 +15,7 @@ ParamSchema frangi_params() {
   s.push_back(float_param("alpha", 0.5, 1e-3, 10, "", "plate sensitivity (Ra)"));
   s.push_back(float_param("beta", 0.5, 1e-3, 10, "", "blob sensitivity (Rb)"));
   s.push_back(float_param("c", 0, 0, 1e6, "", "structureness sensitivity (S); 0 = half the maximum Hessian norm per scale"));
-  s.push_back(bool_param("bright", true, "bright tubes on a dark background (false: dark tubes)"));
+  s.push_back(polarity_param());
   return s;
 }
 

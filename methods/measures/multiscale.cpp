@@ -9,6 +9,10 @@
 
 namespace stenomap {
 
+ParamSpec polarity_param() {
+  return bool_param("bright", true, "bright tubes on a dark background (false: dark tubes)");
+}
+
 ParamSchema multiscale_params(std::vector<double> default_sigmas) {
   ParamSchema s{float_list_param("sigmas", std::move(default_sigmas), 0.01, 20, "mm", "Gaussian scales; the response is the maximum"),
                 float_param("truncate", 3.0, 1.0, 6.0, "sigmas", "kernel half-width in sigmas (window = 2 ceil(truncate sigma/spacing) + 1)")};

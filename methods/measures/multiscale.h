@@ -24,4 +24,15 @@ Volume<float> max_over_scales(const Volume<float>& image, const std::vector<doub
 // The parameters every comparison measure declares: sigmas, truncate, intensity units.
 ParamSchema multiscale_params(std::vector<double> default_sigmas);
 
+// `bright`: bright tubes on a dark background (true) or dark tubes (false). A dark
+// measure is the bright one of the negated eigenvalues, re-sorted: (l1, l2, l3) ->
+// (-l3, -l2, -l1), so dark tubes on an image equal bright tubes on its negation.
+ParamSpec polarity_param();
+struct Eigenvalues {
+  float l1, l2, l3;
+};
+inline Eigenvalues as_bright(bool bright, float l1, float l2, float l3) {
+  return bright ? Eigenvalues{l1, l2, l3} : Eigenvalues{-l3, -l2, -l1};
+}
+
 }  // namespace stenomap

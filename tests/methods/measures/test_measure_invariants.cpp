@@ -45,18 +45,37 @@ TEST_CASE("every measure gives no response on a constant image", "[measures][inv
   }
 }
 
-TEST_CASE("frangi for dark tubes on the negated image equals frangi for bright tubes on the image",
-          "[measures][frangi][invariant]") {
+TEST_CASE("frangi, sato and jerman for dark tubes on the negated image equal them for bright tubes on the image",
+          "[measures][invariant]") {
   const auto tube = curved_gaussian_tube(32, 0.5, 1.0, 400);
   Volume<float> negated = tube.clone();
   for (float& v : negated) v = -v;
-  for (const char* c : {"c=0", "c=0.02"}) {
-    INFO(c);
-    const auto bright = run_measure("frangi", {c}, tube);
-    const auto dark = run_measure("frangi", {c, "bright=false"}, negated);
-    REQUIRE(max_abs(bright) > 0.1f);  // the tube is found at all
+  for (const std::vector<std::string>& m : std::vector<std::vector<std::string>>{
+           {"frangi", "c=0"}, {"frangi", "c=0.02"}, {"sato"}, {"jerman"}}) {
+    const std::string name = m[0];
+    std::vector<std::string> set(m.begin() + 1, m.end());
+    INFO(name << (set.empty() ? "" : " " + set[0]));
+    const auto bright = run_measure(name, set, tube);
+    set.push_back("bright=false");
+    const auto dark = run_measure(name, set, negated);
+    REQUIRE(max_abs(bright) > 0.01f);  // the tube is found at all
     float worst = 0.f;
     for (size_t i = 0; i < bright.voxels(); ++i) worst = std::max(worst, std::abs(bright[i] - dark[i]));
-    CHECK(worst < 1e-5f);
+    CHECK(worst <= 1e-5f * std::max(1.f, max_abs(bright)));
+  }
+}
+
+TEST_CASE("ten times the contrast: frangi (automatic c) and jerman are unchanged, sato scales by ten",
+          "[measures][invariant]") {
+  const auto tube = curved_gaussian_tube(32, 0.5, 1.0, 400);
+  Volume<float> ten = tube.clone();
+  for (float& v : ten) v *= 10.f;
+  for (const auto& [name, factor] : std::vector<std::pair<std::string, float>>{{"frangi", 1.f}, {"jerman", 1.f}, {"sato", 10.f}}) {
+    INFO(name);
+    const auto once = run_measure(name, {}, tube), tenfold = run_measure(name, {}, ten);
+    REQUIRE(max_abs(once) > 0.01f);
+    float worst = 0.f;
+    for (size_t i = 0; i < once.voxels(); ++i) worst = std::max(worst, std::abs(factor * once[i] - tenfold[i]));
+    CHECK(worst <= 1e-3f * factor * max_abs(once));
   }
 }
