@@ -135,19 +135,18 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
   for (size_t k = 0; k < n; ++k) arc[k] = branch.points[k].arc_mm, radius[k] = branch.points[k].radius_mm;
   const std::vector<double> r_local = running_quantile(radius, arc, 4.0, 0.75);
 
-  // Pass 1: ring and core levels, and the noise of the smoothed core, per point.
-  std::vector<double> ring(n), core(n), core_mad(n);
+  // Pass 1: ring and core levels per point.
+  std::vector<double> ring(n), core(n);
   std::vector<std::vector<double>> sector_ring(kSectors, std::vector<double>(n));
   std::vector<double> outer, inner;
   std::vector<std::vector<double>> sector_outer(kSectors);
   for (size_t k = 0; k < n; ++k) {
     const double r = std::max(r_local[k], 0.5);
     const double R = r + p.disc_margin_mm, rc = 0.5 * r;
-    const SampledDisc g = sample_disc(ct, branch.points[k], R + p.ring_mm, p.sample_mm, p.smooth_mm);
+    const SampledDisc g = sample_disc(ct, branch.points[k], R + p.ring_mm, p.sample_mm, 0.0);  // raw samples only
     outer.clear();
     inner.clear();
     for (auto& so : sector_outer) so.clear();
-    std::vector<double> inner_smooth;
     for (int j = 0; j < g.side; ++j)
       for (int i = 0; i < g.side; ++i) {
         const double d = g.radius(i, j);
@@ -155,22 +154,16 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
           outer.push_back(g.raw[g.at(i, j)]);
           sector_outer[g.sector(i, j)].push_back(g.raw[g.at(i, j)]);
         }
-        if (d <= rc) inner.push_back(g.raw[g.at(i, j)]), inner_smooth.push_back(g.smooth[g.at(i, j)]);
+        if (d <= rc) inner.push_back(g.raw[g.at(i, j)]);
       }
     ring[k] = quantile(outer, 0.5);
     for (int q = 0; q < kSectors; ++q) sector_ring[q][k] = sector_outer[q].empty() ? ring[k] : quantile(sector_outer[q], 0.5);
     core[k] = quantile(inner, 0.5);
-    const double cs = quantile(inner_smooth, 0.5);
-    for (double& v : inner_smooth) v = std::abs(v - cs);
-    core_mad[k] = 1.4826 * quantile(inner_smooth, 0.5);
   }
   const std::vector<double> B = running_quantile(ring, arc, 3.0, 0.5);
   std::vector<std::vector<double>> Bq(kSectors);
   for (int q = 0; q < kSectors; ++q) Bq[q] = running_quantile(sector_ring[q], arc, 3.0, 0.5);
   const std::vector<double> L = running_quantile(core, arc, 6.0, 0.75);
-  // The noise of the smoothed lumen (robust scatter of the core), one value per branch.
-  std::vector<double> mad = core_mad;
-  const double noise = n ? quantile(mad, 0.5) : 0.0;
 
   // Pass 2: the area.
   std::vector<CrossSection> out(n);
@@ -182,10 +175,10 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
     cs.background_hu = B[k];
     cs.centre_hu = core[k];
     cs.disc_radius_mm = R;
-    cs.noise_hu = noise;
     const double contrast = std::max(L[k] - B[k], 1.0);
     cs.calcium_hu = L[k] + p.calcium_factor * contrast;
-    // Brighter than the lumen beyond its (smoothed) noise: calcium or its blooming.
+    // Brighter than blood (smoothed, several noise sigmas above L): calcium, its
+    // blooming, or another bright structure.
     const double bright_hu = std::min(cs.calcium_hu, L[k] + p.bright_factor * contrast);
     const SampledDisc g = sample_disc(ct, branch.points[k], R, p.sample_mm, p.smooth_mm);
     // Bright samples (calcium or blooming) and everything within calcium_rim_mm of one

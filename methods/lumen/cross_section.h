@@ -5,22 +5,25 @@
 // A disc of radius r_local + disc_margin_mm (r_local: the 75th percentile of the
 // centreline radius over +-4 mm) is sampled every sample_mm by trilinear interpolation,
 // and a ring of ring_mm outside it. Per point:
-//   ring level B_k = median of the ring, and of each of 8 angular sectors of it;
-//   core level = median within r_local / 2;
-// per branch, smoothed along the arc so a lesion does not lower its own levels:
-//   B(s) = median of B_k over +-3 mm (and so per sector), lumen level L(s) = 75th percentile of the core
-//   levels over +-6 mm, calcium threshold C(s) = L + calcium_factor (L - B).
-// The lumen area is partial-volume aware: A = sum over the disc of
-//   f = clamp((I - B_q) / (L - B_q), -0.5, 1) * sample_mm^2,
-// with B_q the background of the sample's sector (a myocardium on one side of the vessel
-// is background there, fat on the other; a sector brighter than B + 0.4 (L - B), a
-// chamber or another vessel, is capped there),
-// where samples whose cross-section smoothed by smooth_mm (2-D Gaussian) is at or above
-// L + bright_factor (L - B) (several times the noise of the smoothed lumen) count as 0: brighter than this lumen's blood is calcium, its blooming, or another
-// bright structure, not this lumen. A bright region that holds calcium (smoothed >= C)
-// is the calcium and its blooming: it and everything within calcium_rim_mm of it (the
-// blurred tail) count as 0, and its area is the calcium area. Calcium seeds are raw
-// samples >= C (smoothing lowers a thin calcification's peak).
+//   ring level B_k = median of the ring, and of each of its 8 angular sectors;
+//   core level = median within r_local / 2.
+// Per branch, along the arc, so that a lesion does not lower its own levels:
+//   B(s) = median of B_k over +-3 mm (and so per sector);
+//   L(s) = 75th percentile of the core levels over +-6 mm (the lumen level);
+//   C(s) = L + calcium_factor (L - B) (the calcium threshold).
+// The lumen area is partial-volume aware:
+//   A = sum over the disc of clamp((I - B_q) / (L - B_q), -0.5, 1) * sample_mm^2,
+// with B_q the background of the sample's sector (a myocardium on one side of the
+// vessel, fat on the other), capped at B + 0.4 (L - B) (a chamber or another vessel in
+// the ring) or B alone without sector_background. The noise of f is zero-mean below
+// the upper clip, so A is unbiased where a [0, 1] clip is not (lumen-profile findings).
+// Excluded (counted as 0):
+//   - samples whose cross-section smoothed by smooth_mm (2-D Gaussian) is at or above
+//     L + bright_factor (L - B): brighter than this lumen's blood is calcium, its
+//     blooming, or another bright structure;
+//   - a bright region that holds calcium (a raw sample >= C; smoothing lowers a thin
+//     calcification's peak) and everything within calcium_rim_mm of it, the blurred
+//     tail; its area is the calcium area.
 #include <vector>
 
 #include "framework/volume/volume.h"
@@ -40,7 +43,6 @@ struct CrossSection {
   double excluded_mm2 = 0;      // calcium and its rim: neither lumen nor non-calcified plaque
   double lumen_hu = 0, background_hu = 0, calcium_hu = 0;
   double centre_hu = 0;         // the core level at this point
-  double noise_hu = 0;          // the branch's lumen noise (robust)
   double disc_radius_mm = 0;
 };
 
