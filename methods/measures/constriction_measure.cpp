@@ -21,7 +21,7 @@ ParamSchema constriction_params() {
 
 class Constriction : public Measure {
  public:
-  explicit Constriction(const ParamSet& p) : params_(StenosisMapParams::from(p)) {}
+  explicit Constriction(const ParamSet& p) : params_(StenosisMapParams::from(p, MapPasses::Stenosis)) {}
   Volume<float> run(const Volume<float>& image, MeasureContext& ctx) const override {
     const SliceProvider input = preprocessed_slices(image, params_.pre);
     Volume<float> out = image.like<float>(0.f);

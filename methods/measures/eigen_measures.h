@@ -24,9 +24,11 @@ enum class LineCondition {
                  // and R_blob counts only a negative l1
 };
 
+// The thresholds of eq. 3.3. No defaults here: the declared parameters of the plugins
+// (stenosis_map.h, vessel_pass_params) give every value.
 struct LineThresholds {
-  float t_blob = 0.35f, t_sheet = 0.25f, t_noise = 0.0035f, t_g = 0.001f;
-  bool gradient_test = true;  // G_l1 < T_G
+  float t_blob = 0, t_sheet = 0, t_noise = 0, t_g = 0;
+  bool gradient_test = false;  // G_l1 < T_G
   LineCondition condition = LineCondition::Published;
 };
 
@@ -49,9 +51,10 @@ enum class Lambda1Normalization {
   Lambda3,  // l1 / |l3|, can exceed 1
 };
 
+// No defaults here either: stenosis_pass_params declares them.
 struct ConstrictionParams {
-  float alpha = 0.115f, beta = 0.185f;
-  Lambda1Normalization normalization = Lambda1Normalization::Norm;
+  float alpha = 0, beta = 0;
+  Lambda1Normalization normalization = Lambda1Normalization::None;
   float t_noise = 0.f;  // a repair: M = 0 where R_noise < t_noise at the stenosis scale
 };
 

@@ -18,7 +18,7 @@ ParamSchema line_similarity_params() {
 
 class LineSimilarity : public Measure {
  public:
-  explicit LineSimilarity(const ParamSet& p) : params_(StenosisMapParams::from(p)), output_(p.get_string("output")) {}
+  explicit LineSimilarity(const ParamSet& p) : params_(StenosisMapParams::from(p, MapPasses::Vessel)), output_(p.get_string("output")) {}
   Volume<float> run(const Volume<float>& image, MeasureContext& ctx) const override {
     HessianOptions h = params_.vessel_hessian();
     h.gradient = h.gradient || output_ == "G_lambda1";

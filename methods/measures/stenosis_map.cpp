@@ -54,37 +54,46 @@ ParamSchema stenosis_map_params(bool published) {
   return s;
 }
 
-StenosisMapParams StenosisMapParams::from(const ParamSet& p) {
-  StenosisMapParams m;
-  m.pre = Preprocessing::from(p, p.has("calcium_suppression"));
-  m.scale_normalized = p.get_bool("scale_normalized");
+VesselPass VesselPass::from(const ParamSet& p) {
+  VesselPass v;
   const double d = p.get_float("vessel_diameter_mm");
-  if (p.has("sigma_vessel_mm")) {
-    m.vessel.sigma_mm = p.get_float("sigma_vessel_mm") > 0 ? p.get_float("sigma_vessel_mm") : d / 4.0;
-    m.vessel.window = static_cast<int>(p.get_int("vessel_window"));
-    m.vessel.line.t_blob = static_cast<float>(p.get_float("T_blob"));
-    m.vessel.line.t_sheet = static_cast<float>(p.get_float("T_sheet"));
-    m.vessel.line.t_noise = static_cast<float>(p.get_float("T_noise"));
-    m.vessel.line.t_g = static_cast<float>(p.get_float("T_G"));
-    m.vessel.line.gradient_test = p.get_bool("gradient_test");
-    m.vessel.line.condition =
-        p.get_string("line_condition") == "published" ? LineCondition::Published : LineCondition::CrossSection;
-    m.vessel.search_dilation = static_cast<int>(p.get_int("search_dilation"));
-    m.vessel.min_component = p.get_int("min_line_component");
-    if (m.vessel.window % 2 == 0) throw usage_error("vessel_window", "must be odd");
-  }
-  if (p.has("sigma_stenosis_mm")) {
-    m.stenosis.sigma_mm = p.get_float("sigma_stenosis_mm") > 0 ? p.get_float("sigma_stenosis_mm") : d / 8.0;
-    m.stenosis.window = static_cast<int>(p.get_int("stenosis_window"));
-    m.stenosis.scales = p.get_floats("stenosis_scales");
-    m.stenosis.constriction.alpha = static_cast<float>(p.get_float("alpha"));
-    m.stenosis.constriction.beta = static_cast<float>(p.get_float("beta"));
-    m.stenosis.constriction.t_noise = static_cast<float>(p.get_float("T_noise_constriction"));
-    const std::string& n = p.get_string("lambda1_normalization");
-    m.stenosis.constriction.normalization =
-        n == "none" ? Lambda1Normalization::None : n == "norm" ? Lambda1Normalization::Norm : Lambda1Normalization::Lambda3;
-    if (m.stenosis.window % 2 == 0) throw usage_error("stenosis_window", "must be odd");
-  }
+  v.sigma_mm = p.get_float("sigma_vessel_mm") > 0 ? p.get_float("sigma_vessel_mm") : d / 4.0;
+  v.window = static_cast<int>(p.get_int("vessel_window"));
+  v.line.t_blob = static_cast<float>(p.get_float("T_blob"));
+  v.line.t_sheet = static_cast<float>(p.get_float("T_sheet"));
+  v.line.t_noise = static_cast<float>(p.get_float("T_noise"));
+  v.line.t_g = static_cast<float>(p.get_float("T_G"));
+  v.line.gradient_test = p.get_bool("gradient_test");
+  v.line.condition = p.get_string("line_condition") == "published" ? LineCondition::Published : LineCondition::CrossSection;
+  v.search_dilation = static_cast<int>(p.get_int("search_dilation"));
+  v.min_component = p.get_int("min_line_component");
+  if (v.window % 2 == 0) throw usage_error("vessel_window", "must be odd");
+  return v;
+}
+
+StenosisPass StenosisPass::from(const ParamSet& p) {
+  StenosisPass st;
+  const double d = p.get_float("vessel_diameter_mm");
+  st.sigma_mm = p.get_float("sigma_stenosis_mm") > 0 ? p.get_float("sigma_stenosis_mm") : d / 8.0;
+  st.window = static_cast<int>(p.get_int("stenosis_window"));
+  st.scales = p.get_floats("stenosis_scales");
+  st.constriction.alpha = static_cast<float>(p.get_float("alpha"));
+  st.constriction.beta = static_cast<float>(p.get_float("beta"));
+  st.constriction.t_noise = static_cast<float>(p.get_float("T_noise_constriction"));
+  const std::string& n = p.get_string("lambda1_normalization");
+  st.constriction.normalization =
+      n == "none" ? Lambda1Normalization::None : n == "norm" ? Lambda1Normalization::Norm : Lambda1Normalization::Lambda3;
+  if (st.window % 2 == 0) throw usage_error("stenosis_window", "must be odd");
+  return st;
+}
+
+StenosisMapParams StenosisMapParams::from(const ParamSet& p, MapPasses passes) {
+  StenosisMapParams m;
+  // Calcium suppression is a parameter of the constriction pass only.
+  m.pre = Preprocessing::from(p, passes != MapPasses::Vessel);
+  m.scale_normalized = p.get_bool("scale_normalized");
+  if (passes != MapPasses::Stenosis) m.vessel = VesselPass::from(p);
+  if (passes != MapPasses::Vessel) m.stenosis = StenosisPass::from(p);
   return m;
 }
 
@@ -174,7 +183,7 @@ namespace {
 
 class StenosisMapMeasure : public Measure {
  public:
-  explicit StenosisMapMeasure(const ParamSet& p) : params_(StenosisMapParams::from(p)), output_(p.get_string("output")) {}
+  explicit StenosisMapMeasure(const ParamSet& p) : params_(StenosisMapParams::from(p, MapPasses::Both)), output_(p.get_string("output")) {}
   Volume<float> run(const Volume<float>& image, MeasureContext& ctx) const override {
     StenosisMapResult r = compute_stenosis_map(image, params_, ctx.cache);
     if (output_ == "map") return r.map;

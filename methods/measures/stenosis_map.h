@@ -16,28 +16,40 @@
 
 namespace stenomap {
 
+// The parameter structs hold no defaults of their own: every value comes from the
+// declarations below (vessel_pass_params, stenosis_pass_params) through from().
 struct VesselPass {
-  double sigma_mm = 0.875;
-  int window = 13;
+  double sigma_mm = 0;
+  int window = 0;
   LineThresholds line;
   int search_dilation = 0;
   int64_t min_component = 0;  // line-mask components below this size are dropped
+
+  // vessel_diameter_mm gives sigma_mm = d / 4 when sigma_vessel_mm is 0.
+  static VesselPass from(const ParamSet& p);
 };
 
 struct StenosisPass {
-  double sigma_mm = 0.4375;
-  int window = 9;
-  std::vector<double> scales{1.0};  // multiples of sigma_mm (and the window); maximum over them
+  double sigma_mm = 0;
+  int window = 0;
+  std::vector<double> scales;  // multiples of sigma_mm (and the window); maximum over them
   ConstrictionParams constriction;
+
+  // vessel_diameter_mm gives sigma_mm = d / 8 when sigma_stenosis_mm is 0.
+  static StenosisPass from(const ParamSet& p);
 };
+
+// Which passes a plugin declares (and so which are parsed): line_similarity the tube
+// pass, constriction the constriction pass, stenosis_map both.
+enum class MapPasses { Vessel, Stenosis, Both };
 
 struct StenosisMapParams {
   Preprocessing pre;  // normalisation for both passes; calcium suppression for pass 2
-  bool scale_normalized = true;
+  bool scale_normalized = false;
   VesselPass vessel;
   StenosisPass stenosis;
 
-  static StenosisMapParams from(const ParamSet& p);
+  static StenosisMapParams from(const ParamSet& p, MapPasses passes);
   HessianOptions vessel_hessian() const;
   HessianOptions stenosis_hessian() const;
   HessianOptions pass_hessian(double sigma_mm, int window) const;  // the options both passes share

@@ -18,7 +18,8 @@ TEST_CASE("eq. 3.4-3.6: R_blob, R_sheet and R_noise on (-0.1, -1, -2)", "[measur
 }
 
 TEST_CASE("eq. 3.3: the line test, published and cross-section conditions", "[measures][formulas]") {
-  LineThresholds t;
+  LineThresholds t;  // the published thresholds of eq. 3.3
+  t.t_blob = 0.35f, t.t_sheet = 0.25f, t.t_noise = 0.0035f, t.t_g = 0.001f;
   t.gradient_test = false;
   CHECK(is_line(-0.1f, -1.f, -2.f, 0.f, t));      // R_blob 0.07 < 0.35, R_sheet 0.5 > 0.25
   CHECK_FALSE(is_line(0.1f, -1.f, -2.f, 0.f, t));  // published: l1 must be negative
@@ -30,7 +31,8 @@ TEST_CASE("eq. 3.3: the line test, published and cross-section conditions", "[me
 }
 
 TEST_CASE("eq. 3.7-3.9: the constriction measure on (0.9, -1, -1.05) for each l1 normalisation", "[measures][formulas]") {
-  ConstrictionParams p;  // alpha 0.115, beta 0.185
+  ConstrictionParams p;
+  p.alpha = 0.115f, p.beta = 0.185f;  // the published values
   // F_L = exp(-(1 - 1/1.05)^2 / (2 alpha^2)); F_N = exp(-(1 - n)^2 / (2 beta^2)).
   p.normalization = Lambda1Normalization::Lambda3;  // n = 0.9 / 1.05
   CHECK(constriction(0.9f, -1.f, -1.05f, p) == Approx(0.6812148).epsilon(1e-4));

@@ -30,7 +30,7 @@ TEST_CASE("the stenosis map with an eigen-field cache equals the streaming path 
   const auto image = small_three_stenoses();
   for (bool published : {false, true}) {
     INFO("published " << published);
-    const auto p = StenosisMapParams::from(ParamSet(stenosis_map_params(published)));
+    const auto p = StenosisMapParams::from(ParamSet(stenosis_map_params(published)), MapPasses::Both);
     EigenFieldCache cache;
     const auto cached = compute_stenosis_map(image, p, &cache);
     const auto streamed = compute_stenosis_map(image, p, nullptr);
@@ -40,7 +40,7 @@ TEST_CASE("the stenosis map with an eigen-field cache equals the streaming path 
     CHECK(differing_voxels(cached.map, streamed.map) == 0);
   }
   // The comparison is of a map that found something.
-  const auto map = compute_stenosis_map(image, StenosisMapParams::from(ParamSet(stenosis_map_params(false)))).map;
+  const auto map = compute_stenosis_map(image, StenosisMapParams::from(ParamSet(stenosis_map_params(false)), MapPasses::Both)).map;
   CHECK(max_of(std::vector<float>(map.begin(), map.end())) > 0.1f);
 }
 
