@@ -1,5 +1,5 @@
 # methods/hessian: Gaussian derivative kernels, the slab Hessian engine, eigenvalues.
-add_library(stenomap_hessian STATIC gaussian_kernels.cpp hessian_eigen.cpp eigen_cache.cpp itk_reference.cpp)
+add_library(stenomap_hessian STATIC gaussian_kernels.cpp hessian_eigen.cpp eigen_cache.cpp eigen_source.cpp itk_reference.cpp)
 target_link_libraries(stenomap_hessian PUBLIC stenomap_volume stenomap_io TBB::tbb ${ITK_LIBRARIES})
 if(STENOMAP_SIMD_FLAGS)
   target_compile_options(stenomap_hessian PRIVATE ${STENOMAP_SIMD_FLAGS})

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "framework/registry/registry.h"
+#include "methods/hessian/eigen_source.h"
 #include "methods/measures/measure.h"
 #include "methods/measures/stenosis_map.h"
 
@@ -26,14 +27,9 @@ class Constriction : public Measure {
     const SliceProvider input = preprocessed_slices(image, params_.pre);
     Volume<float> out = image.like<float>(0.f);
     for (double k : params_.stenosis.scales) {
-      HessianOptions h = params_.stenosis_hessian();
-      h.sigma_mm *= k;
-      h.window = 2 * static_cast<int>(std::lround((h.window - 1) / 2.0 * k)) + 1;
-      EigenFields local;
-      std::shared_ptr<const EigenFields> shared;
-      if (ctx.cache) shared = ctx.cache->get(image, h, params_.pre.tag(), input);
-      else local = compute_eigen_fields(image, h, input);
-      const EigenFields& f = shared ? *shared : local;
+      const HessianOptions h = params_.stenosis_hessian(k);
+      const auto fields = eigen_fields(image, h, params_.pre.tag(), input, ctx.cache);
+      const EigenFields& f = *fields;
       for (size_t i = 0; i < out.voxels(); ++i)
         out[i] = std::max(out[i], constriction(f.l1[i], f.l2[i], f.l3[i], params_.stenosis.constriction));
     }

@@ -1,5 +1,6 @@
 // line_similarity (eq. 3.3-3.6): the tube-detection pass alone, or one of its terms.
 #include "framework/registry/registry.h"
+#include "methods/hessian/eigen_source.h"
 #include "methods/measures/measure.h"
 #include "methods/measures/stenosis_map.h"
 
@@ -22,12 +23,8 @@ class LineSimilarity : public Measure {
   Volume<float> run(const Volume<float>& image, MeasureContext& ctx) const override {
     HessianOptions h = params_.vessel_hessian();
     h.gradient = h.gradient || output_ == "G_lambda1";
-    EigenFields local;
-    std::shared_ptr<const EigenFields> shared;
-    const SliceProvider input = preprocessed_slices(image, params_.pre);
-    if (ctx.cache) shared = ctx.cache->get(image, h, params_.pre.tag(), input);
-    else local = compute_eigen_fields(image, h, input);
-    const EigenFields& f = shared ? *shared : local;
+    const auto fields = eigen_fields(image, h, params_.pre.tag(), preprocessed_slices(image, params_.pre), ctx.cache);
+    const EigenFields& f = *fields;
     Volume<float> out = image.like<float>();
     const LineThresholds& t = params_.vessel.line;
     for (size_t i = 0; i < out.voxels(); ++i) {

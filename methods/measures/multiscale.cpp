@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "methods/hessian/eigen_cache.h"
+#include "methods/hessian/eigen_source.h"
 
 namespace stenomap {
 
@@ -50,16 +50,10 @@ Volume<float> max_over_scales(const Volume<float>& image, const std::vector<doub
   const SliceProvider input = preprocessed_slices(image, pre);
   const double magnitude = input_magnitude(image, pre);
   for (double sigma : sigmas) {
-    HessianOptions h;
-    h.sigma_mm = sigma;
-    h.window = 2 * static_cast<int>(std::ceil(truncate * sigma / min_spacing)) + 1;
-    h.scale_normalized = true;
-    h.intensity_scale = pre.intensity_scale();
-    EigenFields local;
-    std::shared_ptr<const EigenFields> shared;
-    if (ctx.cache) shared = ctx.cache->get(image, h, pre.tag(), input);
-    else local = compute_eigen_fields(image, h, input);
-    const EigenFields& f = shared ? *shared : local;
+    const int window = 2 * static_cast<int>(std::ceil(truncate * sigma / min_spacing)) + 1;
+    const HessianOptions h = hessian_options(sigma, window, true, pre.intensity_scale());
+    const auto fields = eigen_fields(image, h, pre.tag(), input, ctx.cache);
+    const EigenFields& f = *fields;
     if (flat(f, magnitude)) continue;
     auto fn = measure(ScaleContext{f, sigma});
     tbb::parallel_for(tbb::blocked_range<size_t>(0, out.voxels(), 1 << 15), [&](const auto& r) {

@@ -6,6 +6,7 @@
 #include "framework/util/conventions.h"
 #include "framework/util/error.h"
 #include "framework/volume/morphology.h"
+#include "methods/hessian/eigen_source.h"
 #include "methods/measures/line_components.h"
 #include "methods/measures/measure.h"
 
@@ -97,84 +98,52 @@ StenosisMapParams StenosisMapParams::from(const ParamSet& p, MapPasses passes) {
   return m;
 }
 
-HessianOptions StenosisMapParams::pass_hessian(double sigma_mm, int window) const {
-  HessianOptions o;
-  o.sigma_mm = sigma_mm;
-  o.window = window;
-  o.scale_normalized = scale_normalized;
-  o.intensity_scale = pre.intensity_scale();
-  return o;
-}
-
 HessianOptions StenosisMapParams::vessel_hessian() const {
-  HessianOptions o = pass_hessian(vessel.sigma_mm, vessel.window);
+  HessianOptions o = hessian_options(vessel.sigma_mm, vessel.window, scale_normalized, pre.intensity_scale());
   o.gradient = vessel.line.gradient_test;
   return o;
 }
 
-HessianOptions StenosisMapParams::stenosis_hessian() const { return pass_hessian(stenosis.sigma_mm, stenosis.window); }
-
-namespace {
-
-template <class Body>
-void for_each_voxel(size_t n, Body body) {
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1 << 15), [&](const auto& r) {
-    for (size_t i = r.begin(); i != r.end(); ++i) body(i);
-  });
+HessianOptions StenosisMapParams::stenosis_hessian(double k) const {
+  return hessian_options(stenosis.sigma_mm * k, scaled_window(stenosis.window, k), scale_normalized,
+                         pre.intensity_scale());
 }
-
-}  // namespace
 
 StenosisMapResult compute_stenosis_map(const Volume<float>& image, const StenosisMapParams& P, EigenFieldCache* cache) {
   StenosisMapResult out;
   const size_t slice = static_cast<size_t>(image.nx() * image.ny());
   Preprocessing vessel_pre = P.pre;
   vessel_pre.suppress_calcium = false;  // calcium suppression belongs to the constriction pass
-  const HessianOptions vh = P.vessel_hessian(), sh = P.stenosis_hessian();
   const LineThresholds line = P.vessel.line;
   const ConstrictionParams cp = P.stenosis.constriction;
 
-  // Pass 1: tube detection -> line mask.
+  // Pass 1, eq. 3.3: tube detection -> line mask.
   out.line_mask = image.like<uint8_t>(0);
   uint8_t* lm = out.line_mask.data();
-  if (cache) {
-    auto f = cache->get(image, vh, vessel_pre.tag(), preprocessed_slices(image, vessel_pre));
-    const float *l1 = f->l1.data(), *l2 = f->l2.data(), *l3 = f->l3.data(), *g = vh.gradient ? f->g.data() : nullptr;
-    for_each_voxel(image.voxels(), [&](size_t i) { lm[i] = is_line(l1[i], l2[i], l3[i], g ? g[i] : 0.f, line); });
-  } else {
-    for_each_eigen_slab(image.geometry(), preprocessed_slices(image, vessel_pre), vh, [&](const EigenSlab& s) {
-      const size_t off = static_cast<size_t>(s.z0) * slice, n = static_cast<size_t>(s.z1 - s.z0) * slice;
-      for (size_t i = 0; i < n; ++i) lm[off + i] = is_line(s.l1[i], s.l2[i], s.l3[i], s.g ? s.g[i] : 0.f, line);
-    });
-  }
+  for_each_eigen_part(image, P.vessel_hessian(), vessel_pre.tag(), preprocessed_slices(image, vessel_pre), cache,
+                      [&](const EigenSlab& s) {
+                        const size_t off = static_cast<size_t>(s.z0) * slice, n = static_cast<size_t>(s.z1 - s.z0) * slice;
+                        for (size_t i = 0; i < n; ++i)
+                          lm[off + i] = is_line(s.l1[i], s.l2[i], s.l3[i], s.g ? s.g[i] : 0.f, line);
+                      });
 
-  // Search space: the line mask without specks, dilated.
+  // Dilation: the line mask without specks, dilated, is the search space.
   remove_small_components(out.line_mask, P.vessel.min_component);
   out.search_space = out.line_mask.clone();
   dilate_cube(out.search_space, P.vessel.search_dilation);
   const uint8_t* ss = out.search_space.data();
 
-  // Pass 2: constriction inside the search space, the maximum over the scales.
+  // Pass 2, eq. 3.7-3.9: constriction inside the search space, the maximum over the scales.
   out.map = image.like<float>(0.f);
   float* map = out.map.data();
   for (double k : P.stenosis.scales) {
-    HessianOptions h = sh;
-    h.sigma_mm = sh.sigma_mm * k;
-    h.window = 2 * static_cast<int>(std::lround((sh.window - 1) / 2.0 * k)) + 1;
-    if (cache) {
-      auto f = cache->get(image, h, P.pre.tag(), preprocessed_slices(image, P.pre));
-      const float *l1 = f->l1.data(), *l2 = f->l2.data(), *l3 = f->l3.data();
-      for_each_voxel(image.voxels(), [&](size_t i) {
-        if (ss[i]) map[i] = std::max(map[i], constriction(l1[i], l2[i], l3[i], cp));
-      });
-    } else {
-      h.active = ss;  // the constriction is only needed inside the search space
-      for_each_eigen_slab(image.geometry(), preprocessed_slices(image, P.pre), h, [&](const EigenSlab& s) {
-        const size_t off = static_cast<size_t>(s.z0) * slice, n = static_cast<size_t>(s.z1 - s.z0) * slice;
-        for (size_t i = 0; i < n; ++i)
-          if (ss[off + i]) map[off + i] = std::max(map[off + i], constriction(s.l1[i], s.l2[i], s.l3[i], cp));
-      });
-    }
+    HessianOptions h = P.stenosis_hessian(k);
+    h.active = ss;  // the constriction is only needed inside the search space
+    for_each_eigen_part(image, h, P.pre.tag(), preprocessed_slices(image, P.pre), cache, [&](const EigenSlab& s) {
+      const size_t off = static_cast<size_t>(s.z0) * slice, n = static_cast<size_t>(s.z1 - s.z0) * slice;
+      for (size_t i = 0; i < n; ++i)
+        if (ss[off + i]) map[off + i] = std::max(map[off + i], constriction(s.l1[i], s.l2[i], s.l3[i], cp));
+    });
   }
   return out;
 }

@@ -50,9 +50,8 @@ struct StenosisMapParams {
   StenosisPass stenosis;
 
   static StenosisMapParams from(const ParamSet& p, MapPasses passes);
-  HessianOptions vessel_hessian() const;
-  HessianOptions stenosis_hessian() const;
-  HessianOptions pass_hessian(double sigma_mm, int window) const;  // the options both passes share
+  HessianOptions vessel_hessian() const;                  // with the gradient when the line test uses it
+  HessianOptions stenosis_hessian(double k = 1.0) const;  // at k times sigma_stenosis, window scaled
 };
 
 struct StenosisMapResult {
