@@ -83,10 +83,10 @@ std::vector<DatasetSource> list_datasets(const DatasetSpec& spec, int64_t seed) 
 SweepBackend plugin_sweep_backend(const std::string& cache_dir) {
   SweepBackend b;
   b.list = list_datasets;
-  b.make_cache = [cache_dir] { return std::static_pointer_cast<void>(std::make_shared<EigenFieldCache>(cache_dir)); };
-  b.computations = [](const std::shared_ptr<void>& c) { return static_cast<EigenFieldCache*>(c.get())->computations(); };
-  b.measure = [](const SweepDataset& d, const std::string& measure, const ParamSet& p, const std::shared_ptr<void>& c) {
-    MeasureContext ctx{static_cast<EigenFieldCache*>(c.get())};
+  b.make_cache = [cache_dir]() -> std::unique_ptr<DatasetCache> { return std::make_unique<EigenFieldCache>(cache_dir); };
+  b.measure = [](const SweepDataset& d, const std::string& measure, const ParamSet& p, DatasetCache& c) {
+    // The cache this backend made (make_cache above), checked.
+    MeasureContext ctx{&dynamic_cast<EigenFieldCache&>(c)};
     return make_measure(measure, p)->run(d.image, ctx);
   };
   b.score = [](const Volume<float>& map, const SweepDataset& d, const std::string& scorer, const ParamSet& p) {

@@ -116,7 +116,7 @@ SweepSummary run_sweep(const Experiment& ex, const SweepBackend& backend, const 
       return;
     }
     const SweepDataset ds = sources[d].load();
-    std::shared_ptr<void> cache = backend.make_cache();
+    const std::unique_ptr<DatasetCache> cache = backend.make_cache();
     std::string last_key;
     Volume<float> map;
     for (const SweepPoint& p : points) {
@@ -126,7 +126,7 @@ SweepSummary run_sweep(const Experiment& ex, const SweepBackend& backend, const 
       if (!opt.shard.contains(pair, pairs) || done.count({d, p.index})) continue;
       const std::string key = pipeline_key(p);
       if (key != last_key) {
-        map = backend.measure(ds, ex.pipeline.plugin, p.pipeline, cache);
+        map = backend.measure(ds, ex.pipeline.plugin, p.pipeline, *cache);
         last_key = key;
       }
       nlohmann::json row{{"dataset", ds.name}, {"dataset_index", d}, {"point", p.id}, {"point_index", p.index}};
@@ -142,7 +142,7 @@ SweepSummary run_sweep(const Experiment& ex, const SweepBackend& backend, const 
       ++summary.rows_run;
     }
     std::lock_guard lock(mutex);
-    summary.hessian_computations += backend.computations(cache);
+    summary.hessian_computations += cache->computations();
   };
   // Each dataset's source is dropped once done or skipped, which frees what it holds.
   auto run_and_release = [&](size_t d) {

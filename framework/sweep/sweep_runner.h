@@ -25,6 +25,7 @@
 #include <nlohmann/json.hpp>
 
 #include "framework/config/experiment.h"
+#include "framework/sweep/dataset_cache.h"
 #include "framework/sweep/sweep_plan.h"
 #include "framework/volume/volume.h"
 
@@ -48,11 +49,9 @@ struct DatasetSource {
 struct SweepBackend {
   // The datasets one entry of `datasets:` stands for, not yet read.
   std::function<std::vector<DatasetSource>(const DatasetSpec&, int64_t seed)> list;
-  // An opaque per-dataset cache (eigen fields) and how many Hessians it computed.
-  std::function<std::shared_ptr<void>()> make_cache;
-  std::function<size_t(const std::shared_ptr<void>&)> computations;
-  std::function<Volume<float>(const SweepDataset&, const std::string& measure, const ParamSet&, const std::shared_ptr<void>&)>
-      measure;
+  // A per-dataset cache, handed back to `measure` for every point of that dataset.
+  std::function<std::unique_ptr<DatasetCache>()> make_cache;
+  std::function<Volume<float>(const SweepDataset&, const std::string& measure, const ParamSet&, DatasetCache&)> measure;
   // Flat metrics of one map (E_FP, E_FN, sensitivity, ...).
   std::function<nlohmann::json(const Volume<float>& map, const SweepDataset&, const std::string& scorer, const ParamSet&)>
       score;

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <string>
 
+#include "framework/sweep/dataset_cache.h"
 #include "methods/hessian/hessian_eigen.h"
 
 namespace stenomap {
@@ -16,7 +17,7 @@ namespace stenomap {
 // FNV-1a 64-bit over the voxel bytes and the grid, as 16 hex digits.
 std::string content_hash(const Volume<float>& image);
 
-class EigenFieldCache {
+class EigenFieldCache : public DatasetCache {
  public:
   explicit EigenFieldCache(std::string disk_dir = "");
 
@@ -25,7 +26,7 @@ class EigenFieldCache {
   std::shared_ptr<const EigenFields> get(const Volume<float>& image, const HessianOptions& opt,
                                          const std::string& input_tag, const SliceProvider& input);
 
-  size_t computations() const { return computations_; }  // Hessians actually computed
+  size_t computations() const override { return computations_; }  // Hessians actually computed
   size_t hits() const { return hits_; }
 
  private:
