@@ -36,10 +36,10 @@ class Frangi : public Measure {
         c = max_norm > 0.f ? 0.5f * max_norm : 1.f;
       }
       const float sign = bright_ ? 1.f : -1.f;
-      return std::function<float(float, float, float)>([=, this](float l1, float l2, float l3) {
+      return [=, this](float l1, float l2, float l3) {
         // Dark tubes: negate, which also reverses the order l1 >= l2 >= l3.
         return frangi(sign * l1, sign * l2, sign * l3, alpha_, beta_, c);
-      });
+      };
     });
   }
 

@@ -29,10 +29,10 @@ class Jerman : public Measure {
       for (size_t i = 0; i < s.fields.l3.voxels(); ++i)
         max_m3 = std::max(max_m3, -as_bright(bright_, s.fields.l1[i], s.fields.l2[i], s.fields.l3[i]).l3);
       const float tau_max = tau_ * max_m3;
-      return std::function<float(float, float, float)>([tau_max, b = bright_](float l1, float l2, float l3) {
+      return [tau_max, b = bright_](float l1, float l2, float l3) {
         const Eigenvalues e = as_bright(b, l1, l2, l3);
         return jerman(e.l2, e.l3, tau_max);
-      });
+      };
     });
   }
 

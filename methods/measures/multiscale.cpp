@@ -43,9 +43,8 @@ double input_magnitude(const Volume<float>& image, const Preprocessing& pre) {
 
 }  // namespace
 
-Volume<float> max_over_scales(const Volume<float>& image, const std::vector<double>& sigmas, double truncate,
-                              const Preprocessing& pre, MeasureContext& ctx, const ScaleMeasure& measure) {
-  Volume<float> out = image.like<float>(0.f);
+void for_each_scale(const Volume<float>& image, const std::vector<double>& sigmas, double truncate,
+                    const Preprocessing& pre, MeasureContext& ctx, const std::function<void(const ScaleContext&)>& scale) {
   const double min_spacing = *std::min_element(image.geometry().spacing.begin(), image.geometry().spacing.end());
   const SliceProvider input = preprocessed_slices(image, pre);
   const double magnitude = input_magnitude(image, pre);
@@ -53,14 +52,9 @@ Volume<float> max_over_scales(const Volume<float>& image, const std::vector<doub
     const int window = 2 * static_cast<int>(std::ceil(truncate * sigma / min_spacing)) + 1;
     const HessianOptions h = hessian_options(sigma, window, true, pre.intensity_scale());
     const auto fields = eigen_fields(image, h, pre.tag(), input, ctx.cache);
-    const EigenFields& f = *fields;
-    if (flat(f, magnitude)) continue;
-    auto fn = measure(ScaleContext{f, sigma});
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, out.voxels(), 1 << 15), [&](const auto& r) {
-      for (size_t i = r.begin(); i != r.end(); ++i) out[i] = std::max(out[i], fn(f.l1[i], f.l2[i], f.l3[i]));
-    });
+    if (flat(*fields, magnitude)) continue;
+    scale(ScaleContext{*fields, sigma});
   }
-  return out;
 }
 
 }  // namespace stenomap

@@ -24,10 +24,10 @@ class Sato : public Measure {
 
   Volume<float> run(const Volume<float>& image, MeasureContext& ctx) const override {
     return max_over_scales(image, sigmas_, truncate_, pre_, ctx, [this](const ScaleContext&) {
-      return std::function<float(float, float, float)>([a1 = a1_, a2 = a2_, b = bright_](float l1, float l2, float l3) {
+      return [a1 = a1_, a2 = a2_, b = bright_](float l1, float l2, float l3) {
         const Eigenvalues e = as_bright(b, l1, l2, l3);
         return sato(e.l1, e.l2, e.l3, a1, a2);
-      });
+      };
     });
   }
 
