@@ -78,7 +78,13 @@ void eigenvalues_of_row(const std::vector<float> (&h)[6], int64_t n, float* __re
 
 struct Kernels {
   GaussianKernel g[3][3];  // [axis][order]
+  // The x kernels of the six components (xx, yy, zz, xy, xz, yz), each times its
+  // physical scale (index derivatives / spacings, sigma^2, intensity).
+  GaussianKernel x[6];
 };
+
+// Component c of the Hessian: its x derivative order and its y-filtered source a[].
+constexpr int kOrderX[6] = {2, 0, 0, 1, 1, 0}, kSourceA[6] = {0, 2, 5, 1, 3, 4};
 
 struct SlabScratch {
   std::vector<float> input;             // input slices with halo
@@ -91,6 +97,80 @@ struct SlabScratch {
 
 void ensure(std::vector<float>& v, size_t n) {
   if (v.size() < n) v.resize(n);
+}
+
+// z pass of slice z: the input buffer holds the halo slices (border-replicated);
+// s0, s1, s2 = orders 0, 1, 2 along z.
+template <class SliceFn>
+void z_pass(const Kernels& K, SliceFn in_slice, int64_t z, size_t slice, SlabScratch& S) {
+  const GaussianKernel* kz[3] = {&K.g[2][0], &K.g[2][1], &K.g[2][2]};
+  const int orders[3] = {0, 1, 2};
+  float* outs[3] = {S.s0.data(), S.s1.data(), S.s2.data()};
+  correlate_fused(kz, orders, 3, z, slice, in_slice, outs);
+}
+
+// y pass of row y of the z-filtered slice: a[] = (y order, z order) 00, 10, 20 from s0;
+// 01, 11 from s1; 02 from s2.
+void y_pass(const Kernels& K, int64_t y, int64_t nx, int64_t ny, SlabScratch& S) {
+  const size_t off = static_cast<size_t>(y * nx);
+  auto rows_of = [&](const float* src) {
+    return [src, nx, ny](int64_t yy) { return src + static_cast<size_t>(clamp_index(yy, ny) * nx); };
+  };
+  const GaussianKernel* ky[3] = {&K.g[1][0], &K.g[1][1], &K.g[1][2]};
+  const int orders[3] = {0, 1, 2};
+  float* from_s0[3] = {S.a[0].data() + off, S.a[1].data() + off, S.a[2].data() + off};
+  float* from_s1[2] = {S.a[3].data() + off, S.a[4].data() + off};
+  float* from_s2[1] = {S.a[5].data() + off};
+  correlate_fused(ky, orders, 3, y, static_cast<size_t>(nx), rows_of(S.s0.data()), from_s0);
+  correlate_fused(ky, orders, 2, y, static_cast<size_t>(nx), rows_of(S.s1.data()), from_s1);
+  correlate_fused(ky, orders, 1, y, static_cast<size_t>(nx), rows_of(S.s2.data()), from_s2);
+}
+
+// x pass of row y and its eigenvalues: each component's row, border-replicated by the
+// radius, correlated with its scaled x kernel, then l1 >= l2 >= l3 per voxel.
+void x_pass_and_eigenvalues(const Kernels& K, int64_t y, int64_t nx, int r, SlabScratch& S, float* out1, float* out2,
+                            float* out3) {
+  for (int c = 0; c < 6; ++c) {
+    const float* row = S.a[kSourceA[c]].data() + static_cast<size_t>(y * nx);
+    float* p = S.pad[c].data();
+    for (int i = 0; i < r; ++i) p[i] = row[0], p[r + nx + i] = row[nx - 1];
+    std::copy(row, row + nx, p + r);
+    const GaussianKernel* kx[1] = {&K.x[c]};
+    const int order[1] = {kOrderX[c]};
+    float* out[1] = {S.h[c].data()};
+    const float* q = p + r;
+    correlate_fused(kx, order, 1, 0, static_cast<size_t>(nx), [q](int64_t t) { return q + t; }, out);
+  }
+  const size_t base = static_cast<size_t>(y * nx);
+  eigenvalues_of_row(S.h, nx, out1 + base, out2 + base, out3 + base);
+}
+
+// G_l1 = |grad l1| of slices [z0, z1) by central differences per voxel (one-sided at
+// the border), from l1 over the eigen range [e0, e1).
+void lambda1_gradient(const float* L, int64_t e0, int64_t e1, int64_t z0, int64_t z1, int64_t nx, int64_t ny,
+                      float* out) {
+  const size_t slice = static_cast<size_t>(nx * ny);
+  for (int64_t z = z0; z < z1; ++z) {
+    const int64_t zm = std::max(e0, z - 1), zp = std::min(e1 - 1, z + 1);
+    const float fz = 1.f / static_cast<float>(zp - zm);
+    const float* lz = L + static_cast<size_t>(z - e0) * slice;
+    const float* lzm = L + static_cast<size_t>(zm - e0) * slice;
+    const float* lzp = L + static_cast<size_t>(zp - e0) * slice;
+    float* g = out + static_cast<size_t>(z - z0) * slice;
+    for (int64_t y = 0; y < ny; ++y) {
+      const int64_t ym = std::max<int64_t>(0, y - 1), yp = std::min(ny - 1, y + 1);
+      const float fy = 1.f / static_cast<float>(std::max<int64_t>(1, yp - ym));
+      for (int64_t x = 0; x < nx; ++x) {
+        const int64_t xm = std::max<int64_t>(0, x - 1), xp = std::min(nx - 1, x + 1);
+        const float fx = 1.f / static_cast<float>(std::max<int64_t>(1, xp - xm));
+        const size_t i = static_cast<size_t>(y * nx + x);
+        float dx = (lz[y * nx + xp] - lz[y * nx + xm]) * fx;
+        float dy = (lz[yp * nx + x] - lz[ym * nx + x]) * fy;
+        float dz = zp > zm ? (lzp[i] - lzm[i]) * fz : 0.f;
+        g[i] = std::sqrt(dx * dx + dy * dy + dz * dz);
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -123,6 +203,12 @@ void for_each_eigen_slab(const Geometry& grid, const SliceProvider& input, const
   const float cxx = static_cast<float>(norm / (sx * sx)), cyy = static_cast<float>(norm / (sy * sy)),
               czz = static_cast<float>(norm / (sz * sz)), cxy = static_cast<float>(norm / (sx * sy)),
               cxz = static_cast<float>(norm / (sx * sz)), cyz = static_cast<float>(norm / (sy * sz));
+
+  const float scale[6] = {cxx, cyy, czz, cxy, cxz, cyz};
+  for (int c = 0; c < 6; ++c) {
+    K.x[c] = K.g[0][kOrderX[c]];
+    for (float& w : K.x[c].taps) w *= scale[c];
+  }
 
   if (opt.active && opt.gradient) throw usage_error("gradient", "an active mask cannot be combined with the eigenvalue gradient");
   // Which rows (z, y) hold an active voxel; a slice is active if any of its rows is.
@@ -190,60 +276,17 @@ void for_each_eigen_slab(const Geometry& grid, const SliceProvider& input, const
         std::fill(out1, out1 + slice, 0.f), std::fill(out2, out2 + slice, 0.f), std::fill(out3, out3 + slice, 0.f);
         continue;
       }
-      // z pass: the input buffer holds the halo slices (border-replicated) already
-      {
-        const GaussianKernel* kz[3] = {&K.g[2][0], &K.g[2][1], &K.g[2][2]};
-        const int orders[3] = {0, 1, 2};
-        float* outs[3] = {S.s0.data(), S.s1.data(), S.s2.data()};
-        correlate_fused(kz, orders, 3, z, slice, in_slice, outs);
-      }
-      // y pass, row by row: a[] = (y order, z order) 00, 10, 20 from s0; 01, 11 from s1; 02 from s2
+      z_pass(K, in_slice, z, slice, S);
+      for (int64_t y = 0; y < ny; ++y)
+        if (is_active_row(z, y)) y_pass(K, y, nx, ny, S);
       for (int64_t y = 0; y < ny; ++y) {
-        if (!is_active_row(z, y)) continue;
-        const size_t off = static_cast<size_t>(y * nx);
-        auto rows_of = [&](const float* src) {
-          return [src, nx, ny](int64_t yy) { return src + static_cast<size_t>(clamp_index(yy, ny) * nx); };
-        };
-        const GaussianKernel* ky[3] = {&K.g[1][0], &K.g[1][1], &K.g[1][2]};
-        const int orders[3] = {0, 1, 2};
-        float* from_s0[3] = {S.a[0].data() + off, S.a[1].data() + off, S.a[2].data() + off};
-        float* from_s1[2] = {S.a[3].data() + off, S.a[4].data() + off};
-        float* from_s2[1] = {S.a[5].data() + off};
-        correlate_fused(ky, orders, 3, y, static_cast<size_t>(nx), rows_of(S.s0.data()), from_s0);
-        correlate_fused(ky, orders, 2, y, static_cast<size_t>(nx), rows_of(S.s1.data()), from_s1);
-        correlate_fused(ky, orders, 1, y, static_cast<size_t>(nx), rows_of(S.s2.data()), from_s2);
-      }
-      // x pass and eigenvalues, row by row
-      // Component c: (x order, source a[]) for xx, yy, zz, xy, xz, yz.
-      const int ord_x[6] = {2, 0, 0, 1, 1, 0}, src_a[6] = {0, 2, 5, 1, 3, 4};
-      const float scale[6] = {cxx, cyy, czz, cxy, cxz, cyz};
-      for (int64_t y = 0; y < ny; ++y) {
-        if (!is_active_row(z, y)) {
-          const size_t base = static_cast<size_t>(y * nx);
-          std::fill(out1 + base, out1 + base + nx, 0.f), std::fill(out2 + base, out2 + base + nx, 0.f);
-          std::fill(out3 + base, out3 + base + nx, 0.f);
+        if (is_active_row(z, y)) {
+          x_pass_and_eigenvalues(K, y, nx, r, S, out1, out2, out3);
           continue;
         }
-        for (int c = 0; c < 6; ++c) {
-          const float* row = S.a[src_a[c]].data() + static_cast<size_t>(y * nx);
-          float* p = S.pad[c].data();
-          for (int i = 0; i < r; ++i) p[i] = row[0], p[r + nx + i] = row[nx - 1];
-          std::copy(row, row + nx, p + r);
-          const GaussianKernel& k = K.g[0][ord_x[c]];
-          float* __restrict h = S.h[c].data();
-          const float* __restrict q = p + r;
-          const float w0 = k[0] * scale[c];
-          for (int64_t x = 0; x < nx; ++x) h[x] = w0 * q[x];
-          for (int t = 1; t <= r; ++t) {
-            const float w = k[t] * scale[c];
-            if (ord_x[c] == 1)
-              for (int64_t x = 0; x < nx; ++x) h[x] += w * (q[x + t] - q[x - t]);
-            else
-              for (int64_t x = 0; x < nx; ++x) h[x] += w * (q[x + t] + q[x - t]);
-          }
-        }
         const size_t base = static_cast<size_t>(y * nx);
-        eigenvalues_of_row(S.h, nx, out1 + base, out2 + base, out3 + base);
+        std::fill(out1 + base, out1 + base + nx, 0.f), std::fill(out2 + base, out2 + base + nx, 0.f);
+        std::fill(out3 + base, out3 + base + nx, 0.f);
       }
     }
 
@@ -252,28 +295,7 @@ void for_each_eigen_slab(const Geometry& grid, const SliceProvider& input, const
                    nullptr};
     if (opt.gradient) {
       ensure(S.g, static_cast<size_t>(z1 - z0) * slice);
-      const float* L = S.l1.data();
-      for (int64_t z = z0; z < z1; ++z) {
-        const int64_t zm = std::max(e0, z - 1), zp = std::min(e1 - 1, z + 1);
-        const float fz = 1.f / static_cast<float>(zp - zm);
-        const float* lz = L + static_cast<size_t>(z - e0) * slice;
-        const float* lzm = L + static_cast<size_t>(zm - e0) * slice;
-        const float* lzp = L + static_cast<size_t>(zp - e0) * slice;
-        float* g = S.g.data() + static_cast<size_t>(z - z0) * slice;
-        for (int64_t y = 0; y < ny; ++y) {
-          const int64_t ym = std::max<int64_t>(0, y - 1), yp = std::min(ny - 1, y + 1);
-          const float fy = 1.f / static_cast<float>(std::max<int64_t>(1, yp - ym));
-          for (int64_t x = 0; x < nx; ++x) {
-            const int64_t xm = std::max<int64_t>(0, x - 1), xp = std::min(nx - 1, x + 1);
-            const float fx = 1.f / static_cast<float>(std::max<int64_t>(1, xp - xm));
-            const size_t i = static_cast<size_t>(y * nx + x);
-            float dx = (lz[y * nx + xp] - lz[y * nx + xm]) * fx;
-            float dy = (lz[yp * nx + x] - lz[ym * nx + x]) * fy;
-            float dz = zp > zm ? (lzp[i] - lzm[i]) * fz : 0.f;
-            g[i] = std::sqrt(dx * dx + dy * dy + dz * dz);
-          }
-        }
-      }
+      lambda1_gradient(S.l1.data(), e0, e1, z0, z1, nx, ny, S.g.data());
       view.g = S.g.data();
     }
     consumer(view);
