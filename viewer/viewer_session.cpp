@@ -90,36 +90,44 @@ const PluginInfo& ViewerSession::strategy_info() const {
   return Registry::instance().get(PluginKind::TransferFunction, state_.panel.strategy);
 }
 
-ParamSet ViewerSession::parameters() const {
-  return Registry::instance().resolve(PluginKind::TransferFunction, state_.panel.strategy, state_.panel.assignments());
-}
+ParamSet ViewerSession::parameters() const { return parameters_; }
 
 void ViewerSession::resolve_strategy_parameters(const std::string& name, const std::vector<std::string>& assignments) {
-  ParamSet values = Registry::instance().resolve(PluginKind::TransferFunction, name, assignments);
+  adopt_parameters(name, Registry::instance().resolve(PluginKind::TransferFunction, name, assignments));
+}
+
+void ViewerSession::adopt_parameters(const std::string& name, ParamSet values) {
   state_.panel.strategy = name;
   state_.panel.set.clear();
   for (const auto& [key, value] : values.values()) state_.panel.set.emplace_back(key, format_param(value));
-  parameters_by_strategy_[name] = state_.panel.set;
+  parameters_by_strategy_[name] = values;
+  parameters_ = std::move(values);
   ++scene_version_;
 }
 
 void ViewerSession::set_strategy(const std::string& name) {
   if (name == state_.panel.strategy) return;
   Registry::instance().get(PluginKind::TransferFunction, name);  // an unknown name names the closest
+  ParamSet values;
+  if (auto it = parameters_by_strategy_.find(name); it != parameters_by_strategy_.end()) values = it->second;
+  else values = Registry::instance().resolve(PluginKind::TransferFunction, name, {});
   std::vector<std::string> assignments;
-  if (auto it = parameters_by_strategy_.find(name); it != parameters_by_strategy_.end())
-    for (const auto& [k, v] : it->second) assignments.push_back(k + "=" + v);
+  for (const auto& [k, v] : values.values()) assignments.push_back(k + "=" + format_param(v));
   render::ClassificationInputs inputs;
   inputs.stenosis_map = map_;
   inputs.selection = selection_;
   render::make_strategy(name, assignments, inputs);  // throws when it cannot be built
-  resolve_strategy_parameters(name, assignments);
+  adopt_parameters(name, std::move(values));
 }
 
 void ViewerSession::set_parameter(const std::string& key, const std::string& text) {
-  std::vector<std::string> assignments = state_.panel.assignments();
-  assignments.push_back(key + "=" + text);
-  resolve_strategy_parameters(state_.panel.strategy, assignments);
+  ParamSet next = parameters_;
+  try {
+    next.set_text(key, text);
+  } catch (const ParamProblem& e) {
+    throw usage_error("--set " + e.key, e.message);
+  }
+  adopt_parameters(state_.panel.strategy, std::move(next));
 }
 
 void ViewerSession::set_tf(const render::TransferFunction1D& tf) {

@@ -87,10 +87,13 @@ class ViewerSession {
  private:
   void update_selection();
   void resolve_strategy_parameters(const std::string& name, const std::vector<std::string>& assignments);
+  // Makes `values` the current strategy's parameters (typed), and their text the state's.
+  void adopt_parameters(const std::string& name, ParamSet values);
   void apply_links();
 
   ViewState state_;
-  std::map<std::string, std::vector<std::pair<std::string, std::string>>> parameters_by_strategy_;
+  ParamSet parameters_;                                  // the current strategy's
+  std::map<std::string, ParamSet> parameters_by_strategy_;  // each strategy's last values
   Volume<float> intensity_;
   std::optional<Volume<float>> map_;
   std::optional<texture::FeatureTable> features_;
