@@ -55,15 +55,11 @@ CoronaryMask coronary_mask(const Volume<float>& ct, const IntensityModel& model,
   Volume<uint8_t> core = m.lumen.like<uint8_t>();
   bool any_core = false;
   for (size_t i = 0; i < core.voxels(); ++i) any_core |= (core[i] = depth[i] > max_radius) != 0;
-  m.wide = m.lumen.like<uint8_t>();
   if (any_core) {
     m.to_wide_mm = distance_to_mask_mm(core);
     for (size_t i = 0; i < core.voxels(); ++i) {
       float& d = m.to_wide_mm[i];
-      if (m.lumen[i] && d <= max_radius + 1.0) {
-        m.wide[i] = 1;
-        m.lumen[i] = 0;
-      }
+      if (d <= max_radius + 1.0) m.lumen[i] = 0;  // part of a wide structure
       d = std::max(0.f, d - static_cast<float>(max_radius + 1.0));
     }
   }

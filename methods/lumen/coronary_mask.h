@@ -22,7 +22,6 @@ struct CoronaryMaskParams {
 
 struct CoronaryMask {
   Volume<uint8_t> lumen;   // 1 = coronary lumen candidate
-  Volume<uint8_t> wide;    // 1 = part of a structure wider than max_diameter_mm
   // Distance (mm) to the wide structures, max(0, distance to a core - max_diameter_mm / 2
   // - 1 mm): 0 on and in them; empty when there is none.
   Volume<float> to_wide_mm;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "methods/lumen/intensity_model.h"
+
 namespace stenomap {
 namespace {
 
@@ -176,7 +178,7 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
     cs.centre_hu = core[k];
     cs.disc_radius_mm = R;
     const double contrast = std::max(L[k] - B[k], 1.0);
-    cs.calcium_hu = L[k] + p.calcium_factor * contrast;
+    cs.calcium_hu = calcium_threshold(B[k], L[k], p.calcium_factor);
     // Brighter than blood (smoothed, several noise sigmas above L): calcium, its
     // blooming, or another bright structure.
     const double bright_hu = std::min(cs.calcium_hu, L[k] + p.bright_factor * contrast);

@@ -48,7 +48,7 @@ std::vector<double> local_linear(const std::vector<double>& d, const std::vector
 }  // namespace
 
 BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections, double excluded_start_mm,
-                             bool measure_start, const std::vector<uint8_t>& junction, const LesionParams& p) {
+                             const std::vector<uint8_t>& junction, const LesionParams& p) {
   BranchProfile pr;
   const size_t n = b.points.size();
   pr.sections = std::move(sections);
@@ -60,7 +60,7 @@ BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections
     arc[k] = b.points[k].arc_mm;
     pr.diameter_mm[k] = 2.0 * std::sqrt(pr.sections[k].area_mm2 / M_PI);  // d_m until the reference is known
     const bool in_parent = arc[k] < excluded_start_mm;
-    const bool at_start = !measure_start && arc[k] < p.end_margin_mm;
+    const bool at_start = arc[k] < p.end_margin_mm;
     const bool at_end = arc[k] > total - p.end_margin_mm;
     if (in_parent || at_start || at_end) pr.measurable[k] = 0;
   }

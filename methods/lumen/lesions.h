@@ -59,7 +59,7 @@ struct Lesion {
 // `excluded_start_mm`: the branch's first mm lie inside (or next to) its parent's lumen;
 // `junction`: per point, 1 where a side branch leaves (not used for the reference).
 BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections, double excluded_start_mm,
-                             bool measure_start, const std::vector<uint8_t>& junction, const LesionParams& p);
+                             const std::vector<uint8_t>& junction, const LesionParams& p);
 
 std::vector<Lesion> find_lesions(const Branch& b, const BranchProfile& profile, const LesionParams& p);
 

@@ -199,7 +199,7 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
   }
   tbb::parallel_for(size_t{0}, nb, [&](size_t b) {
     const Branch& br = r.tree.branches[b];
-    r.profiles[b] = branch_profile(br, measure_cross_sections(ct, br, p.cross_section), excluded[b], false,
+    r.profiles[b] = branch_profile(br, measure_cross_sections(ct, br, p.cross_section), excluded[b],
                                    junction[b], p.lesions);
   });
   drop_low_contrast(r, p.min_contrast_fraction);
