@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "methods/lumen/intensity_model.h"
 
@@ -27,14 +28,19 @@ void basis(const Vec& t, Vec& u, Vec& w) {
 }
 
 constexpr int kSectors = 8;
-constexpr double kMaxSectorRise = 0.4;  // of the lumen - background contrast
+// A ray's background stays within [B - 0.5, B + 0.4] (L - B) of the ring's level.
+constexpr double kMaxSectorRise = 0.4;
+constexpr double kMaxSectorDrop = 0.5;
+// The lumen level: the median within this of the centreline (a blurred small vessel
+// falls off well before half its radius).
+constexpr double kCoreRadiusMm = 0.3;
 
 // The cross-section grid at a centreline point: (2m+1)^2 samples every h mm over
-// [-radius, radius]^2, raw and smoothed by a 2-D Gaussian of smooth_mm.
+// [-radius, radius]^2 (the ring and core levels).
 struct SampledDisc {
   int side = 0, m = 0;
   double h = 0;
-  std::vector<double> raw, smooth;
+  std::vector<double> raw;
   size_t at(int i, int j) const { return static_cast<size_t>(j) * side + i; }
   double radius(int i, int j) const { return h * std::hypot(i - m, j - m); }
   int sector(int i, int j) const {  // of kSectors equal angles
@@ -86,7 +92,7 @@ std::vector<double> running_quantile(const std::vector<double>& values, const st
 
 namespace {
 
-SampledDisc sample_disc(const Volume<float>& ct, const CentrelinePoint& cp, double radius, double h, double smooth_mm) {
+SampledDisc sample_disc(const Volume<float>& ct, const CentrelinePoint& cp, double radius, double h) {
   SampledDisc g;
   g.h = h;
   g.m = static_cast<int>(std::ceil(radius / h));
@@ -101,31 +107,158 @@ SampledDisc sample_disc(const Volume<float>& ct, const CentrelinePoint& cp, doub
                   cp.position_mm[2] + a * u[2] + b * w[2]};
       g.raw[g.at(i, j)] = sample_trilinear(ct, x);
     }
-  g.smooth = g.raw;
-  const double sigma = smooth_mm / h;
-  if (sigma > 1e-6) {
-    const int r = static_cast<int>(std::ceil(3 * sigma));
-    std::vector<double> k(2 * r + 1);
-    double sum = 0;
-    for (int t = -r; t <= r; ++t) sum += k[t + r] = std::exp(-0.5 * t * t / (sigma * sigma));
-    for (double& v : k) v /= sum;
-    std::vector<double> tmp(g.raw.size());
-    for (int pass = 0; pass < 2; ++pass) {
-      const std::vector<double>& src = pass == 0 ? g.raw : tmp;
-      std::vector<double>& dst = pass == 0 ? tmp : g.smooth;
-      for (int j = 0; j < g.side; ++j)
-        for (int i = 0; i < g.side; ++i) {
-          double acc = 0;
-          for (int t = -r; t <= r; ++t) {
-            const int ii = pass == 0 ? std::clamp(i + t, 0, g.side - 1) : i;
-            const int jj = pass == 0 ? j : std::clamp(j + t, 0, g.side - 1);
-            acc += k[t + r] * src[g.at(ii, jj)];
-          }
-          dst[g.at(i, j)] = acc;
+  return g;
+}
+
+
+// Rays from a centreline point in its cross-section: nr directions, m samples every h mm
+// from the point; smooth = 3 x 3 box over (ray, radius), wide = 5 x 5 (the background).
+struct RayFan {
+  int nr = 0, m = 0;
+  std::vector<double> raw_, smooth_, wide_;
+  size_t at(int j, int i) const { return static_cast<size_t>(j) * m + i; }
+  double raw(int j, int i) const { return raw_[at(j, i)]; }
+  double smooth(int j, int i) const { return smooth_[at(j, i)]; }
+  double wide(int j, int i) const { return wide_[at(j, i)]; }
+};
+
+std::vector<double> box(const std::vector<double>& v, int nr, int m, int half) {
+  std::vector<double> out(v.size());
+  for (int j = 0; j < nr; ++j)
+    for (int i = 0; i < m; ++i) {
+      double acc = 0;
+      int count = 0;
+      for (int dj = -half; dj <= half; ++dj)
+        for (int di = -half; di <= half; ++di) {
+          const int ii = i + di;
+          if (ii < 0 || ii >= m) continue;
+          acc += v[static_cast<size_t>((j + dj + nr) % nr) * m + ii];
+          ++count;
         }
+      out[static_cast<size_t>(j) * m + i] = acc / count;
+    }
+  return out;
+}
+
+RayFan sample_rays(const Volume<float>& ct, const CentrelinePoint& cp, int nr, double h, double length) {
+  RayFan f;
+  f.nr = nr;
+  f.m = static_cast<int>(std::ceil(length / h)) + 1;
+  Vec u, w;
+  basis(cp.tangent, u, w);
+  f.raw_.resize(static_cast<size_t>(nr) * f.m);
+  for (int j = 0; j < nr; ++j) {
+    const double t = 2 * M_PI * j / nr, cu = std::cos(t), cw = std::sin(t);
+    for (int i = 0; i < f.m; ++i) {
+      const double r = i * h;
+      f.raw_[f.at(j, i)] = sample_trilinear(ct, {cp.position_mm[0] + r * (cu * u[0] + cw * w[0]),
+                                                 cp.position_mm[1] + r * (cu * u[1] + cw * w[1]),
+                                                 cp.position_mm[2] + r * (cu * u[2] + cw * w[2])});
     }
   }
-  return g;
+  f.smooth_ = box(f.raw_, nr, f.m, 1);
+  f.wide_ = box(f.raw_, nr, f.m, 2);
+  return f;
+}
+
+// One cross-section by rays (cross_section.h): the limit of each ray, then the
+// partial-volume integral of the lumen fraction up to it, without the calcium's rim.
+void measure_rays(const Volume<float>& ct, const CentrelinePoint& cp, double r_loc, const CrossSectionParams& p,
+                  CrossSection& cs) {
+  const int nr = std::max(8, p.rays);
+  const double h = p.sample_mm, dtheta = 2 * M_PI / nr;
+  const double search = r_loc + p.disc_margin_mm;                   // the edge lies within
+  const double reach = std::max(search, r_loc + p.edge_margin_mm);  // the background search ends here
+  cs.disc_radius_mm = reach + p.edge_margin_mm;
+  const double L = cs.lumen_hu, B = cs.background_hu, C = cs.calcium_hu;
+  const double contrast = std::max(L - B, 1.0), half = 0.5 * (L + B);
+  const double bright_hu = std::min(C, L + p.bright_factor * contrast);
+  const RayFan f = sample_rays(ct, cp, nr, h, cs.disc_radius_mm);
+
+  // A section holds calcium when a smoothed sample within the search reaches C; then
+  // anything brighter than blood (bright_hu) is calcium or its blooming, not lumen.
+  bool section_calcium = false;
+  for (int j = 0; j < nr && !section_calcium; ++j)
+    for (int i = 0; i < f.m && i * h <= search; ++i)
+      if (f.smooth(j, i) >= C) section_calcium = true;
+  const double event_hu = section_calcium ? bright_hu : C;
+  std::vector<double> limit(nr, 0.0), b(nr, B);
+  std::vector<std::array<double, 2>> calcium;  // in-plane positions of calcium samples
+  for (int j = 0; j < nr; ++j) {
+    // Walking out, the first event: calcium, or the drop below the half level (the edge).
+    int calcium_at = -1;
+    double edge = search;
+    for (int i = 0; i < f.m && i * h <= search; ++i) {
+      const double v = f.smooth(j, i);
+      if (v >= event_hu) {
+        calcium_at = i;
+        break;
+      }
+      if (v < half) {
+        edge = i == 0 ? 0.0 : h * (i - 1 + (f.smooth(j, i - 1) - half) / std::max(f.smooth(j, i - 1) - v, 1e-9));
+        break;
+      }
+    }
+    if (calcium_at >= 0) {
+      // The lumen ends at the steepest rise before the calcium's peak (a thin
+      // calcification's blurred peak is low: its half level would lie inside it).
+      int peak = calcium_at;
+      for (int i = calcium_at; i < f.m; ++i)
+        if (f.smooth(j, i) > f.smooth(j, peak)) peak = i;
+      int steepest = 0;
+      double rise = -std::numeric_limits<double>::infinity();
+      for (int i = 0; i <= peak; ++i) {
+        const double g = f.smooth(j, std::min(i + 1, f.m - 1)) - f.smooth(j, std::max(i - 1, 0));
+        if (g > rise) rise = g, steepest = i;
+      }
+      limit[j] = steepest * h;
+      if (limit[j] < r_loc) cs.excluded_mm2 += 0.5 * (r_loc * r_loc - limit[j] * limit[j]) * dtheta;
+    } else {
+      // The background's lowest point beyond the edge, before a neighbouring
+      // structure's blur rises: within edge_margin_mm of the edge, or out to the local
+      // radius + edge_margin_mm (the tissue outside non-calcified plaque).
+      const int i0 = std::min(f.m - 1, static_cast<int>(std::ceil(edge / h)));
+      const int i1 = std::min(f.m - 1, static_cast<int>(std::floor(std::max(edge + p.edge_margin_mm, reach) / h)));
+      int lowest = i0;
+      for (int i = i0; i <= i1; ++i)
+        if (f.wide(j, i) < f.wide(j, lowest)) lowest = i;
+      limit[j] = lowest * h;
+      b[j] = std::clamp(f.wide(j, lowest), B - kMaxSectorDrop * contrast, B + kMaxSectorRise * contrast);
+    }
+    const double t = 2 * M_PI * j / nr;
+    for (int i = 0; i < f.m; ++i)
+      if (f.smooth(j, i) >= C) calcium.push_back({i * h * std::cos(t), i * h * std::sin(t)});
+  }
+
+  // Calcium's blurred tail (its blooming) raises the tissue beside it towards the lumen
+  // level: samples within calcium_rim_mm of calcium and darker than blood are not lumen.
+  const double rim2 = p.calcium_rim_mm * p.calcium_rim_mm;
+  auto in_rim = [&](int j, int i) {
+    const double t = 2 * M_PI * j / nr, x = i * h * std::cos(t), y = i * h * std::sin(t);
+    for (const auto& c : calcium)
+      if ((c[0] - x) * (c[0] - x) + (c[1] - y) * (c[1] - y) <= rim2) return true;
+    return false;
+  };
+  double area = 0;
+  for (int j = 0; j < nr; ++j) {
+    bool holds_calcium = false;
+    for (int i = 0; i < f.m; ++i) {
+      const double lo = std::max(0.0, (i - 0.5) * h), hi = std::min(limit[j], (i + 0.5) * h);
+      const double w = 0.5 * (std::max(hi, lo) * std::max(hi, lo) - lo * lo) * dtheta;
+      if (f.smooth(j, i) >= C) holds_calcium = true;
+      if (w <= 0) continue;
+      if (!calcium.empty() && f.smooth(j, i) < L && in_rim(j, i)) continue;
+      area += std::clamp((f.raw(j, i) - b[j]) / std::max(L - b[j], 1.0), -0.5, 1.0) * w;
+    }
+    if (holds_calcium)  // the calcium area, for the plaque class: its bright region
+      for (int i = 0; i < f.m; ++i)
+        if (f.smooth(j, i) >= bright_hu) cs.calcium_mm2 += std::max(0.125 * h, i * h) * h * dtheta;
+  }
+  cs.area_mm2 = std::max(area, 0.0);
+  std::vector<double> tissue;
+  for (int j = 0; j < nr; ++j)
+    if (b[j] != B) tissue.push_back(b[j]);
+  cs.tissue_hu = tissue.empty() ? B : quantile(tissue, 0.5);
 }
 
 }  // namespace
@@ -138,14 +271,13 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
   const std::vector<double> r_local = running_quantile(radius, arc, 4.0, 0.75);
 
   // Pass 1: ring and core levels per point.
-  std::vector<double> ring(n), core(n);
-  std::vector<std::vector<double>> sector_ring(kSectors, std::vector<double>(n));
-  std::vector<double> outer, inner;
+  std::vector<double> ring(n), core(n), noise(n);
+  std::vector<double> outer, inner, spread;
   std::vector<std::vector<double>> sector_outer(kSectors);
   for (size_t k = 0; k < n; ++k) {
     const double r = std::max(r_local[k], 0.5);
-    const double R = r + p.disc_margin_mm, rc = 0.5 * r;
-    const SampledDisc g = sample_disc(ct, branch.points[k], R + p.ring_mm, p.sample_mm, 0.0);  // raw samples only
+    const double R = r + p.disc_margin_mm, rc = std::min(0.5 * r, kCoreRadiusMm);
+    const SampledDisc g = sample_disc(ct, branch.points[k], R + p.ring_mm, p.sample_mm);
     outer.clear();
     inner.clear();
     for (auto& so : sector_outer) so.clear();
@@ -159,92 +291,34 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
         if (d <= rc) inner.push_back(g.raw[g.at(i, j)]);
       }
     ring[k] = quantile(outer, 0.5);
-    for (int q = 0; q < kSectors; ++q) sector_ring[q][k] = sector_outer[q].empty() ? ring[k] : quantile(sector_outer[q], 0.5);
+    // The noise: 1.4826 MAD within each sector of the ring (one tissue each), the median
+    // over the sectors.
+    spread.clear();
+    for (auto& so : sector_outer) {
+      if (so.size() < 8) continue;
+      const double m = quantile(so, 0.5);
+      for (double& v : so) v = std::abs(v - m);
+      spread.push_back(1.4826 * quantile(so, 0.5));
+    }
+    noise[k] = quantile(spread, 0.5);
     core[k] = quantile(inner, 0.5);
   }
   const std::vector<double> B = running_quantile(ring, arc, 3.0, 0.5);
-  std::vector<std::vector<double>> Bq(kSectors);
-  for (int q = 0; q < kSectors; ++q) Bq[q] = running_quantile(sector_ring[q], arc, 3.0, 0.5);
+  const std::vector<double> sigma = running_quantile(noise, arc, 3.0, 0.5);
   const std::vector<double> L = running_quantile(core, arc, 6.0, 0.75);
 
-  // Pass 2: the area.
+  // Pass 2: the area, ray by ray.
   std::vector<CrossSection> out(n);
-  const double h2 = p.sample_mm * p.sample_mm, rim2 = p.calcium_rim_mm * p.calcium_rim_mm;
   for (size_t k = 0; k < n; ++k) {
-    const double R = std::max(r_local[k], 0.5) + p.disc_margin_mm;
     CrossSection& cs = out[k];
     cs.lumen_hu = L[k];
     cs.background_hu = B[k];
     cs.centre_hu = core[k];
-    cs.disc_radius_mm = R;
-    const double contrast = std::max(L[k] - B[k], 1.0);
-    cs.calcium_hu = calcium_threshold(B[k], L[k], p.calcium_factor);
-    // Brighter than blood (smoothed, several noise sigmas above L): calcium, its
-    // blooming, or another bright structure.
-    const double bright_hu = std::min(cs.calcium_hu, L[k] + p.bright_factor * contrast);
-    const SampledDisc g = sample_disc(ct, branch.points[k], R, p.sample_mm, p.smooth_mm);
-    // Bright samples (calcium or blooming) and everything within calcium_rim_mm of one
-    // are excluded: painted as discs on the grid. A bright region counts only when it
-    // holds calcium (>= C): blood brighter than this lumen (a parent vessel, a chamber)
-    // is not calcium.
-    std::vector<uint8_t> excluded(g.raw.size(), 0), bright(g.raw.size(), 0);
-    for (int j = 0; j < g.side; ++j)
-      for (int i = 0; i < g.side; ++i) {
-        if (g.radius(i, j) > R) continue;
-        const double v = g.smooth[g.at(i, j)];
-        // Calcium seeds on the raw samples (smoothing lowers a thin calcification's peak).
-        bright[g.at(i, j)] = v >= bright_hu ? (g.raw[g.at(i, j)] >= cs.calcium_hu ? 2 : 1) : 0;
-        if (bright[g.at(i, j)]) excluded[g.at(i, j)] = 1;  // brighter than blood is not this lumen
-      }
-    const int rim = static_cast<int>(std::floor(p.calcium_rim_mm / p.sample_mm));
-    std::vector<int> stack, region;
-    for (size_t start = 0; start < bright.size(); ++start) {
-      if (bright[start] != 2) continue;  // a calcium seed not yet in a region
-      stack.assign(1, static_cast<int>(start));
-      region.clear();
-      bright[start] = 3;
-      while (!stack.empty()) {
-        const int at = stack.back();
-        stack.pop_back();
-        region.push_back(at);
-        const int i = at % g.side, j = at / g.side;
-        const int nbr[4][2] = {{i - 1, j}, {i + 1, j}, {i, j - 1}, {i, j + 1}};
-        for (const auto& q : nbr) {
-          if (q[0] < 0 || q[1] < 0 || q[0] >= g.side || q[1] >= g.side) continue;
-          const size_t w = g.at(q[0], q[1]);
-          if (bright[w] == 1 || bright[w] == 2) {
-            bright[w] = 3;
-            stack.push_back(static_cast<int>(w));
-          }
-        }
-      }
-      cs.calcium_mm2 += region.size() * h2;
-      for (int at : region) {
-        const int i = at % g.side, j = at / g.side;
-        for (int dj = -rim; dj <= rim; ++dj)
-          for (int di = -rim; di <= rim; ++di) {
-            const int ii = i + di, jj = j + dj;
-            if (ii < 0 || jj < 0 || ii >= g.side || jj >= g.side) continue;
-            if ((di * di + dj * dj) * h2 <= rim2) excluded[g.at(ii, jj)] = 1;
-          }
-      }
-    }
-    double area = 0;
-    for (int j = 0; j < g.side; ++j)
-      for (int i = 0; i < g.side; ++i) {
-        if (g.radius(i, j) > R) continue;
-        const size_t at = g.at(i, j);
-        if (excluded[at]) {
-          cs.excluded_mm2 += h2;
-          continue;
-        }
-        // The background of the sample's sector: myocardium on one side is not lumen.
-        // A sector whose ring is brighter than soft tissue (a chamber, another vessel)
-        // has no usable background there: it takes the level of soft tissue at most.
-        const double b = p.sector_background ? std::min(Bq[g.sector(i, j)][k], B[k] + kMaxSectorRise * contrast) : B[k];
-        area += std::clamp((g.raw[at] - b) / std::max(L[k] - b, 1.0), -0.5, 1.0) * h2;
-      }
-    cs.area_mm2 = std::max(area, 0.0);
+    cs.noise_hu = sigma[k];
+    // Calcium is brighter than blood by a share of the contrast, and by enough noise
+    // sigmas that noise in the lumen is not calcium.
+    cs.calcium_hu = std::max(calcium_threshold(B[k], L[k], p.calcium_factor), L[k] + p.calcium_noise_sigmas * sigma[k]);
+    measure_rays(ct, branch.points[k], std::max(r_local[k], 0.5), p, cs);
   }
   return out;
 }

@@ -2,28 +2,33 @@
 // The lumen in the cross-section orthogonal to the centreline, at every point of a
 // branch (docs/lumen-profile.md).
 //
-// A disc of radius r_local + disc_margin_mm (r_local: the 75th percentile of the
-// centreline radius over +-4 mm) is sampled every sample_mm by trilinear interpolation,
-// and a ring of ring_mm outside it. Per point:
-//   ring level B_k = median of the ring, and of each of its 8 angular sectors;
-//   core level = median within r_local / 2.
+// Levels, per point, from a disc of radius r_local + disc_margin_mm (r_local: the 75th
+// percentile of the centreline radius over +-4 mm) and a ring of ring_mm outside it:
+//   ring level = median of the ring; noise = median over its 8 sectors of 1.4826 MAD;
+//   core level = median within min(r_local / 2, 0.3 mm) of the centreline.
 // Per branch, along the arc, so that a lesion does not lower its own levels:
-//   B(s) = median of B_k over +-3 mm (and so per sector);
+//   B(s) = median of the ring levels over +-3 mm (the noise likewise);
 //   L(s) = 75th percentile of the core levels over +-6 mm (the lumen level);
-//   C(s) = L + calcium_factor (L - B) (the calcium threshold).
-// The lumen area is partial-volume aware:
-//   A = sum over the disc of clamp((I - B_q) / (L - B_q), -0.5, 1) * sample_mm^2,
-// with B_q the background of the sample's sector (a myocardium on one side of the
-// vessel, fat on the other), capped at B + 0.4 (L - B) (a chamber or another vessel in
-// the ring) or B alone without sector_background. The noise of f is zero-mean below
-// the upper clip, so A is unbiased where a [0, 1] clip is not (lumen-profile findings).
-// Excluded (counted as 0):
-//   - samples whose cross-section smoothed by smooth_mm (2-D Gaussian) is at or above
-//     L + bright_factor (L - B): brighter than this lumen's blood is calcium, its
-//     blooming, or another bright structure;
-//   - a bright region that holds calcium (a raw sample >= C; smoothing lowers a thin
-//     calcification's peak) and everything within calcium_rim_mm of it, the blurred
-//     tail; its area is the calcium area.
+//   C(s) = max(L + calcium_factor (L - B), L + calcium_noise_sigmas noise) (calcium).
+// The lumen area, by `rays` rays from the centreline point in the plane orthogonal to
+// the tangent, sampled every sample_mm (S: the samples smoothed 3 x 3 over ray and
+// radius). Walking out along a ray, the first event ends the lumen:
+//   - the drop of S below (L + B) / 2: the edge e. The ray integrates up to the lowest
+//     point of its background (S over 5 x 5) within [e, max(e + edge_margin_mm,
+//     r_local + edge_margin_mm)], i.e. before the blur of a neighbouring structure (a
+//     myocardium beyond a layer of fat) rises, and beyond non-calcified plaque; that
+//     lowest level b is the ray's background;
+//   - calcium (S >= C; or, in a section holding calcium, S brighter than blood,
+//     L + bright_factor (L - B)): the lumen ends at the steepest rise of S before the
+//     calcium's peak (a thin calcification's blurred peak is low, so its half level
+//     would lie inside it).
+// A = sum over rays and samples up to the ray's end of
+//       clamp((I - b) / (L - b), -0.5, 1) * (annulus area of the sample),
+// partial-volume aware and unbiased in noise below the upper clip; samples within
+// calcium_rim_mm of calcium and darker than blood are not lumen (the blooming's tail in
+// the tissue beside it). The calcium area is the bright part (S >= L + bright_factor
+// (L - B)) of the rays that reach C. tissue_hu, the median of the rays' b, is the level
+// that non-calcified plaque is measured against (lesions.h).
 #include <vector>
 
 #include "framework/volume/volume.h"
@@ -33,8 +38,8 @@ namespace stenomap {
 
 struct CrossSectionParams {
   double disc_margin_mm = 0, ring_mm = 0, sample_mm = 0;
-  double calcium_factor = 0, calcium_rim_mm = 0, bright_factor = 0, smooth_mm = 0;
-  bool sector_background = true;
+  double calcium_factor = 0, calcium_noise_sigmas = 0, edge_margin_mm = 0, calcium_rim_mm = 0, bright_factor = 0;
+  int rays = 0;
 };
 
 struct CrossSection {
@@ -42,6 +47,8 @@ struct CrossSection {
   double calcium_mm2 = 0;       // samples at or above C
   double excluded_mm2 = 0;      // calcium and its rim: neither lumen nor non-calcified plaque
   double lumen_hu = 0, background_hu = 0, calcium_hu = 0;
+  double noise_hu = 0;          // the ring's robust noise sigma
+  double tissue_hu = 0;         // the median of the rays' backgrounds (just outside the lumen or its plaque)
   double centre_hu = 0;         // the core level at this point
   double disc_radius_mm = 0;
 };

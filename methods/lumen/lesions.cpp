@@ -84,7 +84,7 @@ BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections
     const double a_ref = M_PI * 0.25 * ref[k] * ref[k];
     double a = cs.area_mm2;
     if (a < a_ref) {
-      const double alpha = std::clamp((p.plaque_hu - cs.background_hu) / std::max(cs.lumen_hu - cs.background_hu, 1.0), 0.0, 0.8);
+      const double alpha = std::clamp((p.plaque_hu - cs.tissue_hu) / std::max(cs.lumen_hu - cs.tissue_hu, 1.0), 0.0, 0.8);
       a = std::max(0.0, (a - alpha * std::max(0.0, a_ref - cs.excluded_mm2)) / (1.0 - alpha));
     }
     pr.lumen_area_mm2[k] = a;

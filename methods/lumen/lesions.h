@@ -5,9 +5,9 @@
 //   d_ref^0 = 75th percentile of d over +-reference_window_mm; then, three times, the points
 //   with d >= (1 - healthy_drop) d_ref are "healthy" and d_ref(s) is the local linear
 //   least-squares fit of d against arc over the healthy points of the window.
-// Plaque-aware lumen area: the disc integral A_m counts non-calcified plaque (plaque_hu,
-// between the background B and the lumen level L) as a fraction alpha = (P - B) / (L - B)
-// of lumen. With the reference area A_ref = pi d_ref^2 / 4 and the excluded (calcium)
+// Plaque-aware lumen area: the ray integral A_m counts non-calcified plaque (plaque_hu,
+// between the tissue level B outside it and the lumen level L) as a fraction
+// alpha = (P - B) / (L - B) of lumen. With the reference area A_ref = pi d_ref^2 / 4 and the excluded (calcium)
 // area A_x, A_m = A + alpha (A_ref - A - A_x), so where A_m < A_ref
 //   A = (A_m - alpha (A_ref - A_x)) / (1 - alpha),
 // and A = A_m on healthy points (the reference is fitted to d_m = 2 sqrt(A_m / pi)).

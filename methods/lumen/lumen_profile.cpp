@@ -110,8 +110,9 @@ LumenProfileParams LumenProfileParams::from(const ParamSet& s) {
   p.centrelines = {s.get_float("min_branch_mm"), s.get_float("max_gap_mm"), s.get_float("smooth_mm"),
                    s.get_float("step_mm")};
   p.cross_section = {s.get_float("disc_margin_mm"), s.get_float("ring_mm"), s.get_float("sample_mm"),
-                     s.get_float("calcium_factor"), s.get_float("calcium_rim_mm"), s.get_float("bright_factor"),
-                     s.get_float("section_smooth_mm"), s.get_bool("sector_background")};
+                     s.get_float("calcium_factor"), s.get_float("calcium_noise_sigmas"), s.get_float("edge_margin_mm"), s.get_float("calcium_rim_mm"),
+                     s.get_float("bright_factor"),
+                     static_cast<int>(s.get_int("rays"))};
   p.lesions = {s.get_float("reference_window_mm"), s.get_float("healthy_drop"), s.get_float("degree_smooth_mm"),
                s.get_float("run_threshold"),       s.get_float("merge_gap_mm"), s.get_float("min_degree"),
                s.get_float("end_margin_mm"),       s.get_float("T_constrict"),  s.get_float("plaque_hu")};
@@ -129,7 +130,7 @@ ParamSchema lumen_profile_params() {
       float_param("tissue_hi_hu", 60, -1024, 3071, "HU", "upper end of the tissue-level search"),
       float_param("lumen_lo_hu", 150, -1024, 3071, "HU", "the lumen level is the histogram mode in [lumen_lo_hu, 1000] (contrast blood)"),
       float_param("threshold_fraction", 0.5, 0.05, 0.95, "", "lumen mask: I >= tissue + fraction (lumen - tissue)"),
-      float_param("calcium_factor", 0.25, 0.05, 5, "", "calcium: I >= lumen + factor (lumen - tissue), globally and per cross-section"),
+      float_param("calcium_factor", 0.15, 0.05, 5, "", "calcium: I >= lumen + factor (lumen - tissue), globally and per cross-section"),
       float_param("max_diameter_mm", 6, 1, 50, "mm", "structures wider than this (aorta, chambers) are not coronaries"),
       float_param("mask_smooth_mm", 0.4, 0, 3, "mm", "Gaussian smoothing before the lumen threshold (noise in soft tissue)"),
       float_param("min_component_mm3", 4, 0, 1e6, "mm^3", "smaller lumen components are noise"),
@@ -141,10 +142,11 @@ ParamSchema lumen_profile_params() {
       float_param("disc_margin_mm", 1.5, 0.2, 5, "mm", "cross-section disc radius: local radius + margin (holds the blurred lumen)"),
       float_param("ring_mm", 1.0, 0.2, 5, "mm", "width of the background ring outside the disc"),
       float_param("sample_mm", 0.1, 0.02, 1, "mm", "cross-section sampling step"),
-      float_param("calcium_rim_mm", 1.0, 0, 3, "mm", "samples this close to calcium (the blooming rim) are not lumen"),
+      float_param("edge_margin_mm", 1.0, 0.2, 3, "mm", "a ray integrates the blurred lumen up to this beyond its edge (about 2.5 PSF sigmas)"),
+      float_param("calcium_noise_sigmas", 3, 0, 20, "", "calcium is also at least this many noise sigmas (of the ring) above the lumen level"),
+      float_param("calcium_rim_mm", 0.8, 0, 3, "mm", "tissue this close to calcium and darker than blood is its blooming, not lumen"),
+      int_param("rays", 48, 8, 360, "", "rays per cross-section"),
       float_param("plaque_hu", 40, -200, 300, "HU", "non-calcified plaque level: the lumen model discounts it (20-80 HU typical)"),
-      bool_param("sector_background", true, "background per 45-degree sector of the ring (a myocardium on one side), else one level"),
-      float_param("section_smooth_mm", 0.3, 0, 2, "mm", "2-D Gaussian smoothing of a cross-section before the calcium and blooming tests"),
       float_param("bright_factor", 0.1, 0.02, 2, "", "smoothed samples above lumen + factor (lumen - background) are calcium blooming or another bright structure, not lumen"),
       float_param("reference_window_mm", 8, 1, 50, "mm", "half window of the robust reference-diameter fit"),
       float_param("healthy_drop", 0.12, 0.05, 0.9, "", "points narrower than (1 - drop) d_ref do not fit the reference"),

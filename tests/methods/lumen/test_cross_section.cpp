@@ -1,0 +1,107 @@
+// The cross-sectional lumen area on tubes of known radius (methods/lumen/cross_section.h).
+#include <catch2/catch.hpp>
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <tuple>
+
+#include "framework/registry/registry.h"
+#include "framework/volume/gaussian_blur.h"
+#include "methods/lumen/cross_section.h"
+#include "methods/lumen/lumen_profile.h"
+#include "phantoms/imaging.h"
+
+using namespace stenomap;
+
+namespace {
+
+CrossSectionParams section_defaults() {
+  return LumenProfileParams::from(Registry::instance().resolve(PluginKind::Measure, "lumen_profile", {})).cross_section;
+}
+
+// A volume of `hu(y, z)` (mm from the tube axis, which runs along x), each voxel the mean
+// of 4^2 sub-samples in y and z, blurred by the 0.4 mm PSF.
+Volume<float> straight_scene(double spacing, const std::function<double(double, double, double)>& hu, double blur = 0.4) {
+  Geometry g;
+  g.size = {64, 41, 41};
+  g.spacing = {spacing, spacing, spacing};
+  g.origin = {0, -20 * spacing, -20 * spacing};
+  Volume<float> v(g);
+  for (int64_t z = 0; z < g.size[2]; ++z)
+    for (int64_t y = 0; y < g.size[1]; ++y)
+      for (int64_t x = 0; x < g.size[0]; ++x) {
+        double acc = 0;
+        for (int b = 0; b < 4; ++b)
+          for (int a = 0; a < 4; ++a)
+            acc += hu(x * spacing, g.origin[1] + (y + (a + 0.5) / 4 - 0.5) * spacing, g.origin[2] + (z + (b + 0.5) / 4 - 0.5) * spacing);
+        v(x, y, z) = static_cast<float>(acc / 16);
+      }
+  gaussian_blur(v, blur);
+  return v;
+}
+
+Branch axis_branch(const Volume<float>& v, double radius) {
+  Branch b;
+  const double len = (v.nx() - 1) * v.geometry().spacing[0];
+  for (double s = 0; s <= len + 1e-9; s += 0.25) b.points.push_back({{s, 0, 0}, {1, 0, 0}, radius, s});
+  return b;
+}
+
+double median_diameter(const std::vector<CrossSection>& cs) {
+  std::vector<double> d;
+  for (size_t k = cs.size() / 3; k < 2 * cs.size() / 3; ++k) d.push_back(2 * std::sqrt(cs[k].area_mm2 / std::numbers::pi));
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return d[d.size() / 2];
+}
+
+}  // namespace
+
+TEST_CASE("a tube in fat, beside a myocardium, and against calcium: the lumen diameter by area", "[lumen][section]") {
+  const auto p = section_defaults();
+  // (radius mm, tolerance in fat, beside calcium): the lumen level of a blurred 1 mm tube
+  // is below its blood level, so it reads a little wide; beside calcium the blooming
+  // takes a little of a small lumen.
+  for (auto [r, tol, tol_calcium] : {std::tuple{1.0, 0.08, 0.15}, {1.5, 0.03, 0.08}, {2.0, 0.03, 0.08}}) {
+    CAPTURE(r);
+    auto fat = straight_scene(0.4, [&](double, double y, double z) { return std::hypot(y, z) < r ? 400.0 : -100.0; });
+    CHECK(median_diameter(measure_cross_sections(fat, axis_branch(fat, r), p)) == Approx(2 * r).epsilon(tol));
+    // Myocardium (100 HU) beyond a 0.3 mm layer of fat on one side: its level is not
+    // the background of the lumen's edge.
+    auto myo = straight_scene(0.4, [&](double, double y, double z) {
+      return std::hypot(y, z) < r ? 400.0 : (y > r + 0.3 ? 100.0 : -100.0);
+    });
+    CHECK(median_diameter(measure_cross_sections(myo, axis_branch(myo, r), p)) == Approx(2 * r).epsilon(0.04));
+    // A 0.8 mm calcification (750 HU) against a third of the lumen's circumference.
+    auto cal = straight_scene(0.4, [&](double, double y, double z) {
+      const double d = std::hypot(y, z);
+      if (d < r) return 400.0;
+      if (d < r + 0.8 && y > 0.5 * d) return 750.0;
+      return -100.0;
+    });
+    const auto cs = measure_cross_sections(cal, axis_branch(cal, r), p);
+    CHECK(median_diameter(cs) == Approx(2 * r).epsilon(tol_calcium));
+    CHECK(cs[cs.size() / 2].calcium_mm2 > 0);
+  }
+}
+
+TEST_CASE("non-calcified plaque counts by its contrast: the measured area is lumen + alpha plaque", "[lumen][section]") {
+  // A 4 mm long narrowing of a 1.265 mm tube filled with 45 HU plaque, in -100 HU fat,
+  // blood 356 HU, PSF 0.45 mm: the disc integral holds the lumen and alpha = (P - B) /
+  // (L - B) of the plaque (lesions.h undoes it).
+  const double ro = 1.265, alpha = 145.0 / 456;
+  const auto p = section_defaults();
+  for (double rl : {0.25, 0.5, 0.75}) {
+    CAPTURE(rl);
+    auto v = straight_scene(0.4, [&](double x, double y, double z) {
+      const double d = std::hypot(y, z);
+      return d < (std::abs(x - 12.6) < 2 ? rl : ro) ? 356.0 : d < ro ? 45.0 : -100.0;
+    }, 0.45);
+    const auto cs = measure_cross_sections(v, axis_branch(v, ro), p);
+    const double al = M_PI * rl * rl, ao = M_PI * ro * ro;
+    CHECK(cs[cs.size() / 2].area_mm2 == Approx(al + alpha * (ao - al)).epsilon(0.1));
+    CHECK(cs[cs.size() / 2].calcium_mm2 == 0);
+  }
+}
