@@ -167,9 +167,8 @@ void measure_rays(const Volume<float>& ct, const CentrelinePoint& cp, double r_l
                   CrossSection& cs) {
   const int nr = std::max(8, p.rays);
   const double h = p.sample_mm, dtheta = 2 * M_PI / nr;
-  const double search = r_loc + p.disc_margin_mm;                   // the edge lies within
-  const double reach = std::max(search, r_loc + p.edge_margin_mm);  // the background search ends here
-  cs.disc_radius_mm = reach + p.edge_margin_mm;
+  const double search = r_loc + p.disc_margin_mm;  // the edge lies within
+  cs.disc_radius_mm = search + p.edge_margin_mm;
   const double L = cs.lumen_hu, B = cs.background_hu, C = cs.calcium_hu;
   const double contrast = std::max(L - B, 1.0), half = 0.5 * (L + B);
   const double bright_hu = std::min(C, L + p.bright_factor * contrast);
@@ -212,13 +211,12 @@ void measure_rays(const Volume<float>& ct, const CentrelinePoint& cp, double r_l
         if (g > rise) rise = g, steepest = i;
       }
       limit[j] = steepest * h;
-      if (limit[j] < r_loc) cs.excluded_mm2 += 0.5 * (r_loc * r_loc - limit[j] * limit[j]) * dtheta;
     } else {
-      // The background's lowest point beyond the edge, before a neighbouring
-      // structure's blur rises: within edge_margin_mm of the edge, or out to the local
-      // radius + edge_margin_mm (the tissue outside non-calcified plaque).
+      // The background's lowest point within edge_margin_mm beyond the edge, before a
+      // neighbouring structure's blur rises: the tissue that touches the lumen (fat,
+      // myocardium, or the non-calcified plaque of a stenosis).
       const int i0 = std::min(f.m - 1, static_cast<int>(std::ceil(edge / h)));
-      const int i1 = std::min(f.m - 1, static_cast<int>(std::floor(std::max(edge + p.edge_margin_mm, reach) / h)));
+      const int i1 = std::min(f.m - 1, static_cast<int>(std::floor((edge + p.edge_margin_mm) / h)));
       int lowest = i0;
       for (int i = i0; i <= i1; ++i)
         if (f.wide(j, i) < f.wide(j, lowest)) lowest = i;
@@ -255,10 +253,6 @@ void measure_rays(const Volume<float>& ct, const CentrelinePoint& cp, double r_l
         if (f.smooth(j, i) >= bright_hu) cs.calcium_mm2 += std::max(0.125 * h, i * h) * h * dtheta;
   }
   cs.area_mm2 = std::max(area, 0.0);
-  std::vector<double> tissue;
-  for (int j = 0; j < nr; ++j)
-    if (b[j] != B) tissue.push_back(b[j]);
-  cs.tissue_hu = tissue.empty() ? B : quantile(tissue, 0.5);
 }
 
 }  // namespace

@@ -14,10 +14,10 @@
 // the tangent, sampled every sample_mm (S: the samples smoothed 3 x 3 over ray and
 // radius). Walking out along a ray, the first event ends the lumen:
 //   - the drop of S below (L + B) / 2: the edge e. The ray integrates up to the lowest
-//     point of its background (S over 5 x 5) within [e, max(e + edge_margin_mm,
-//     r_local + edge_margin_mm)], i.e. before the blur of a neighbouring structure (a
-//     myocardium beyond a layer of fat) rises, and beyond non-calcified plaque; that
-//     lowest level b is the ray's background;
+//     point of its background (S over 5 x 5) within edge_margin_mm beyond e, before the
+//     blur of a neighbouring structure (a myocardium beyond a layer of fat) rises; that
+//     lowest level b is the ray's background: the tissue that touches the lumen (fat,
+//     myocardium, or the non-calcified plaque of a stenosis, which is so not lumen);
 //   - calcium (S >= C; or, in a section holding calcium, S brighter than blood,
 //     L + bright_factor (L - B)): the lumen ends at the steepest rise of S before the
 //     calcium's peak (a thin calcification's blurred peak is low, so its half level
@@ -27,8 +27,7 @@
 // partial-volume aware and unbiased in noise below the upper clip; samples within
 // calcium_rim_mm of calcium and darker than blood are not lumen (the blooming's tail in
 // the tissue beside it). The calcium area is the bright part (S >= L + bright_factor
-// (L - B)) of the rays that reach C. tissue_hu, the median of the rays' b, is the level
-// that non-calcified plaque is measured against (lesions.h).
+// (L - B)) of the rays that reach C.
 #include <vector>
 
 #include "framework/volume/volume.h"
@@ -45,10 +44,8 @@ struct CrossSectionParams {
 struct CrossSection {
   double area_mm2 = 0;          // lumen area
   double calcium_mm2 = 0;       // samples at or above C
-  double excluded_mm2 = 0;      // calcium and its rim: neither lumen nor non-calcified plaque
   double lumen_hu = 0, background_hu = 0, calcium_hu = 0;
   double noise_hu = 0;          // the ring's robust noise sigma
-  double tissue_hu = 0;         // the median of the rays' backgrounds (just outside the lumen or its plaque)
   double centre_hu = 0;         // the core level at this point
   double disc_radius_mm = 0;
 };

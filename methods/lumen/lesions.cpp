@@ -58,7 +58,7 @@ BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections
   const double total = b.length_mm();
   for (size_t k = 0; k < n; ++k) {
     arc[k] = b.points[k].arc_mm;
-    pr.diameter_mm[k] = 2.0 * std::sqrt(pr.sections[k].area_mm2 / M_PI);  // d_m until the reference is known
+    pr.diameter_mm[k] = 2.0 * std::sqrt(pr.sections[k].area_mm2 / M_PI);
     const bool in_parent = arc[k] < excluded_start_mm;
     const bool at_start = arc[k] < p.end_margin_mm;
     const bool at_end = arc[k] > total - p.end_margin_mm;
@@ -76,19 +76,12 @@ BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections
     ref = local_linear(pr.diameter_mm, arc, healthy, p.reference_window_mm, ref);
   }
   pr.reference_mm = ref;
-  pr.measured_diameter_mm = pr.diameter_mm;
   pr.lumen_area_mm2.resize(n);
   std::vector<double> g(n, 0.0), ga(n, 0.0);
   for (size_t k = 0; k < n; ++k) {
-    const CrossSection& cs = pr.sections[k];
     const double a_ref = M_PI * 0.25 * ref[k] * ref[k];
-    double a = cs.area_mm2;
-    if (a < a_ref) {
-      const double alpha = std::clamp((p.plaque_hu - cs.tissue_hu) / std::max(cs.lumen_hu - cs.tissue_hu, 1.0), 0.0, 0.8);
-      a = std::max(0.0, (a - alpha * std::max(0.0, a_ref - cs.excluded_mm2)) / (1.0 - alpha));
-    }
+    const double a = pr.sections[k].area_mm2;
     pr.lumen_area_mm2[k] = a;
-    pr.diameter_mm[k] = 2.0 * std::sqrt(a / M_PI);
     if (ref[k] <= 0) continue;
     g[k] = 1.0 - pr.diameter_mm[k] / ref[k];
     ga[k] = 1.0 - a / a_ref;

@@ -5,12 +5,6 @@
 //   d_ref^0 = 75th percentile of d over +-reference_window_mm; then, three times, the points
 //   with d >= (1 - healthy_drop) d_ref are "healthy" and d_ref(s) is the local linear
 //   least-squares fit of d against arc over the healthy points of the window.
-// Plaque-aware lumen area: the ray integral A_m counts non-calcified plaque (plaque_hu,
-// between the tissue level B outside it and the lumen level L) as a fraction
-// alpha = (P - B) / (L - B) of lumen. With the reference area A_ref = pi d_ref^2 / 4 and the excluded (calcium)
-// area A_x, A_m = A + alpha (A_ref - A - A_x), so where A_m < A_ref
-//   A = (A_m - alpha (A_ref - A_x)) / (1 - alpha),
-// and A = A_m on healthy points (the reference is fitted to d_m = 2 sqrt(A_m / pi)).
 // Degree per point: the % diameter stenosis g = 1 - d / d_ref (clamped to [0, 1],
 // Gaussian-smoothed over degree_smooth_mm), and the % area stenosis 1 - A / A_ref.
 // Lesions: runs of g >= run_threshold merged over gaps shorter than merge_gap_mm whose
@@ -32,15 +26,14 @@ struct LesionParams {
   double reference_window_mm = 0, healthy_drop = 0, degree_smooth_mm = 0;
   double run_threshold = 0, merge_gap_mm = 0, min_degree = 0, end_margin_mm = 0;
   double significant_degree = 0;  // T_constrict: a lesion at or above it is significant
-  double plaque_hu = 0;           // non-calcified plaque
 };
 
 // A branch's profile: per point of the branch.
 struct BranchProfile {
   std::vector<CrossSection> sections;
-  std::vector<double> measured_diameter_mm;  // d_m, of the disc integral
-  std::vector<double> lumen_area_mm2;        // A, plaque-aware
-  std::vector<double> diameter_mm, reference_mm, degree, area_degree;
+  std::vector<double> lumen_area_mm2;        // A, of the ray integral (cross_section.h)
+  std::vector<double> diameter_mm;           // d = 2 sqrt(A / pi)
+  std::vector<double> reference_mm, degree, area_degree;
   std::vector<uint8_t> measurable;  // 0 at the branch ends and inside a parent's lumen
 };
 

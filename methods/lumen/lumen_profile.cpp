@@ -48,12 +48,14 @@ void keep_seeded(CentrelineTree& tree, const std::vector<Vec>& seeds) {
   tree.branches = std::move(kept);
 }
 
-// The degree over each lesion's lumen and wall: voxels within d_ref / 2 + 0.5 mm of
-// its centreline points.
-void paint_lesion(Volume<float>& map, const Branch& b, const BranchProfile& pr, const Lesion& l) {
+// The degree over each lesion's lumen and wall: voxels within d_ref / 2 + 0.5 mm of its
+// centreline points, tapering by `taper` of the degree from the centreline to that
+// radius, so that a lesion's peak (the voxel a segment scorer assigns it by) lies on its
+// centreline at its most severe point, not at the rim of a plateau.
+void paint_lesion(Volume<float>& map, const Branch& b, const BranchProfile& pr, const Lesion& l, double taper) {
   const auto& g = map.geometry();
   for (size_t k = l.first; k <= l.last; ++k) {
-    const float value = static_cast<float>(pr.degree[k]);
+    const double degree = pr.degree[k];
     const double r = 0.5 * pr.reference_mm[k] + 0.5;
     const auto c = g.to_index(b.points[k].position_mm);
     int64_t lo[3], hi[3];
@@ -65,9 +67,10 @@ void paint_lesion(Volume<float>& map, const Branch& b, const BranchProfile& pr, 
       for (int64_t y = lo[1]; y <= hi[1]; ++y)
         for (int64_t x = lo[0]; x <= hi[0]; ++x) {
           const double dx = (x - c[0]) * g.spacing[0], dy = (y - c[1]) * g.spacing[1], dz = (z - c[2]) * g.spacing[2];
-          if (dx * dx + dy * dy + dz * dz > r * r) continue;
+          const double d2 = dx * dx + dy * dy + dz * dz;
+          if (d2 > r * r) continue;
           float& m = map(x, y, z);
-          m = std::max(m, value);
+          m = std::max(m, static_cast<float>(degree * (1.0 - taper * std::sqrt(d2) / r)));
         }
   }
 }
@@ -115,8 +118,9 @@ LumenProfileParams LumenProfileParams::from(const ParamSet& s) {
                      static_cast<int>(s.get_int("rays"))};
   p.lesions = {s.get_float("reference_window_mm"), s.get_float("healthy_drop"), s.get_float("degree_smooth_mm"),
                s.get_float("run_threshold"),       s.get_float("merge_gap_mm"), s.get_float("min_degree"),
-               s.get_float("end_margin_mm"),       s.get_float("T_constrict"),  s.get_float("plaque_hu")};
+               s.get_float("end_margin_mm"),       s.get_float("T_constrict")};
   p.min_contrast_fraction = s.get_float("min_contrast_fraction");
+  p.map_taper = s.get_float("map_taper");
   const auto& seeds = s.get_floats("seeds_mm");
   if (seeds.size() % 3 != 0)
     throw usage_error("seeds_mm", fmt::format("expected x,y,z triples in mm, got {} numbers", seeds.size()));
@@ -142,11 +146,10 @@ ParamSchema lumen_profile_params() {
       float_param("disc_margin_mm", 1.5, 0.2, 5, "mm", "cross-section disc radius: local radius + margin (holds the blurred lumen)"),
       float_param("ring_mm", 1.0, 0.2, 5, "mm", "width of the background ring outside the disc"),
       float_param("sample_mm", 0.1, 0.02, 1, "mm", "cross-section sampling step"),
-      float_param("edge_margin_mm", 1.0, 0.2, 3, "mm", "a ray integrates the blurred lumen up to this beyond its edge (about 2.5 PSF sigmas)"),
+      float_param("edge_margin_mm", 0.8, 0.2, 3, "mm", "a ray integrates the blurred lumen up to the lowest background within this beyond its edge (about 2 PSF sigmas)"),
       float_param("calcium_noise_sigmas", 3, 0, 20, "", "calcium is also at least this many noise sigmas (of the ring) above the lumen level"),
       float_param("calcium_rim_mm", 0.8, 0, 3, "mm", "tissue this close to calcium and darker than blood is its blooming, not lumen"),
       int_param("rays", 48, 8, 360, "", "rays per cross-section"),
-      float_param("plaque_hu", 40, -200, 300, "HU", "non-calcified plaque level: the lumen model discounts it (20-80 HU typical)"),
       float_param("bright_factor", 0.1, 0.02, 2, "", "smoothed samples above lumen + factor (lumen - background) are calcium blooming or another bright structure, not lumen"),
       float_param("reference_window_mm", 8, 1, 50, "mm", "half window of the robust reference-diameter fit"),
       float_param("healthy_drop", 0.12, 0.05, 0.9, "", "points narrower than (1 - drop) d_ref do not fit the reference"),
@@ -155,6 +158,7 @@ ParamSchema lumen_profile_params() {
       float_param("run_threshold", 0.25, 0, 1, "", "a lesion extends over the points with degree >= this"),
       float_param("merge_gap_mm", 1.0, 0, 20, "mm", "lesion runs closer than this are one lesion"),
       float_param("min_degree", 0.3, 0, 1, "", "lesions with a lower peak degree are not listed"),
+      float_param("map_taper", 0.05, 0, 0.5, "", "the map's value falls by this share of the degree from a lesion's centreline to its wall (its peak lies on the centreline)"),
       float_param("T_constrict", 0.45, 0, 1, "", "a lesion is significant at this degree (chosen on test9); the map's detection threshold"),
       float_list_param("seeds_mm", {}, std::nullopt, std::nullopt, "mm", "optional x,y,z seed points (patient frame): only trees through them"),
   };
@@ -208,7 +212,7 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
   for (size_t b = 0; b < r.tree.branches.size(); ++b) {
     for (Lesion& l : find_lesions(r.tree.branches[b], r.profiles[b], p.lesions)) {
       l.id = static_cast<int>(r.lesions.size()) + 1;
-      paint_lesion(r.map, r.tree.branches[b], r.profiles[b], l);
+      paint_lesion(r.map, r.tree.branches[b], r.profiles[b], l, p.map_taper);
       r.lesions.push_back(l);
     }
   }

@@ -61,10 +61,13 @@ double median_diameter(const std::vector<CrossSection>& cs) {
 
 TEST_CASE("a tube in fat, beside a myocardium, and against calcium: the lumen diameter by area", "[lumen][section]") {
   const auto p = section_defaults();
-  // (radius mm, tolerance in fat, beside calcium): the lumen level of a blurred 1 mm tube
-  // is below its blood level, so it reads a little wide; beside calcium the blooming
-  // takes a little of a small lumen.
-  for (auto [r, tol, tol_calcium] : {std::tuple{1.0, 0.08, 0.15}, {1.5, 0.03, 0.08}, {2.0, 0.03, 0.08}}) {
+  // (radius mm, tolerances in fat, beside a myocardium, beside calcium). The lowest
+  // background within edge_margin_mm of the edge still holds ~2 % of the lumen's blur,
+  // so a tube reads ~3 % narrow (the reference alike, so the degree keeps); the lumen
+  // level of a blurred 1 mm tube is below its blood level, so it reads wide; beside
+  // calcium, the blooming takes a small lumen's edge.
+  for (auto [r, tol, tol_myo, tol_calcium] :
+       {std::tuple{1.0, 0.08, 0.06, 0.22}, {1.5, 0.05, 0.07, 0.08}, {2.0, 0.05, 0.06, 0.08}}) {
     CAPTURE(r);
     auto fat = straight_scene(0.4, [&](double, double y, double z) { return std::hypot(y, z) < r ? 400.0 : -100.0; });
     CHECK(median_diameter(measure_cross_sections(fat, axis_branch(fat, r), p)) == Approx(2 * r).epsilon(tol));
@@ -73,7 +76,7 @@ TEST_CASE("a tube in fat, beside a myocardium, and against calcium: the lumen di
     auto myo = straight_scene(0.4, [&](double, double y, double z) {
       return std::hypot(y, z) < r ? 400.0 : (y > r + 0.3 ? 100.0 : -100.0);
     });
-    CHECK(median_diameter(measure_cross_sections(myo, axis_branch(myo, r), p)) == Approx(2 * r).epsilon(0.04));
+    CHECK(median_diameter(measure_cross_sections(myo, axis_branch(myo, r), p)) == Approx(2 * r).epsilon(tol_myo));
     // A 0.8 mm calcification (750 HU) against a third of the lumen's circumference.
     auto cal = straight_scene(0.4, [&](double, double y, double z) {
       const double d = std::hypot(y, z);
@@ -87,10 +90,11 @@ TEST_CASE("a tube in fat, beside a myocardium, and against calcium: the lumen di
   }
 }
 
-TEST_CASE("non-calcified plaque counts by its contrast: the measured area is lumen + alpha plaque", "[lumen][section]") {
+TEST_CASE("non-calcified plaque is the background of a stenosed lumen's edge", "[lumen][section]") {
   // A 4 mm long narrowing of a 1.265 mm tube filled with 45 HU plaque, in -100 HU fat,
-  // blood 356 HU, PSF 0.45 mm: the disc integral holds the lumen and alpha = (P - B) /
-  // (L - B) of the plaque (lesions.h undoes it).
+  // blood 356 HU, PSF 0.45 mm. Where the plaque is thicker than the PSF's reach, each
+  // ray's background is the plaque and the area is the lumen's; a thinner plaque counts
+  // in part, less than its contrast alpha = (P - B) / (L - B) would.
   const double ro = 1.265, alpha = 145.0 / 456;
   const auto p = section_defaults();
   for (double rl : {0.25, 0.5, 0.75}) {
@@ -100,8 +104,9 @@ TEST_CASE("non-calcified plaque counts by its contrast: the measured area is lum
       return d < (std::abs(x - 12.6) < 2 ? rl : ro) ? 356.0 : d < ro ? 45.0 : -100.0;
     }, 0.45);
     const auto cs = measure_cross_sections(v, axis_branch(v, ro), p);
-    const double al = M_PI * rl * rl, ao = M_PI * ro * ro;
-    CHECK(cs[cs.size() / 2].area_mm2 == Approx(al + alpha * (ao - al)).epsilon(0.1));
+    const double al = M_PI * rl * rl, ao = M_PI * ro * ro, a = cs[cs.size() / 2].area_mm2;
+    CHECK(std::abs(a - al) <= 0.2 * al + 0.05);
+    CHECK(a < al + 0.5 * alpha * (ao - al));
     CHECK(cs[cs.size() / 2].calcium_mm2 == 0);
   }
 }

@@ -88,6 +88,25 @@ TEST_CASE("the lesion map holds the degree on the lesions only and its threshold
   }
 }
 
+TEST_CASE("the map's peak voxel lies on the lesion's centreline, at its degree", "[lumen]") {
+  // A segment scorer assigns a region to the segment of its peak voxel: the peak must lie
+  // in the lumen at the lesion's most severe point, not at the rim of a plateau.
+  const PhantomDataset d = generate_phantoms("three_stenoses", 1, {"length_mm=40", "background_hu=-100"}).front();
+  const LumenProfileResult r = detect_lesions(d.image, defaults());
+  REQUIRE(!r.lesions.empty());
+  const Lesion& worst = *std::max_element(r.lesions.begin(), r.lesions.end(),
+                                          [](const Lesion& a, const Lesion& b) { return a.degree < b.degree; });
+  size_t at = 0;
+  for (size_t i = 0; i < r.map.voxels(); ++i)
+    if (r.map[i] > r.map[at]) at = i;
+  const auto& g = r.map.geometry();
+  const int64_t x = at % g.size[0], y = (at / g.size[0]) % g.size[1], z = at / (g.size[0] * g.size[1]);
+  const auto peak_mm = g.to_physical({double(x), double(y), double(z)});
+  CHECK(distance(peak_mm, worst.centre_mm) <= 1.0);
+  CHECK(r.map[at] == Approx(worst.degree).margin(0.02));
+  CHECK(d.truth[at] > 0);
+}
+
 TEST_CASE("a calcified 70 % stenosis is found, significant, and classed calcified", "[lumen]") {
   const PhantomDataset calcified = generate_phantoms("three_stenoses", 1,
       {"length_mm=40", "background_hu=-100", "noise_hu=20", "plaque=calcified", "obstructions=0.7"}).front();
