@@ -61,8 +61,14 @@ std::string rows_to_csv(const std::vector<nlohmann::json>& rows) {
   return out.str();
 }
 
+std::string provenance_sidecar(const std::string& csv_path) {
+  std::filesystem::path p(csv_path);
+  return (p.parent_path() / (p.stem().string() + ".provenance.json")).string();
+}
+
 void write_result_csv(const std::string& path, const std::vector<nlohmann::json>& rows, const nlohmann::json& config) {
-  write_text_atomically(path, "# provenance: " + provenance(config).dump() + "\n" + rows_to_csv(rows));
+  write_json(provenance_sidecar(path), {{"provenance", provenance(config)}});
+  write_text_atomically(path, rows_to_csv(rows));
 }
 
 }  // namespace stenomap

@@ -17,8 +17,14 @@ void write_json(const std::string& path, const nlohmann::json& doc);
 nlohmann::json read_json(const std::string& path);
 
 // Rows of flat JSON objects to CSV: the columns are the union of the keys in first-seen
-// order; a leading comment line "# provenance: {...}" records what made the table.
+// order, the header on the first line and no comment lines, so that
+// pandas.read_csv(path) reads it with no options.
 std::string rows_to_csv(const std::vector<nlohmann::json>& rows);
+
+// The sidecar that records what made a CSV: results.csv -> results.provenance.json.
+std::string provenance_sidecar(const std::string& csv_path);
+
+// Writes `path` (rows_to_csv) and its provenance sidecar {"provenance": {...}}.
 void write_result_csv(const std::string& path, const std::vector<nlohmann::json>& rows, const nlohmann::json& config);
 
 // One CSV cell: numbers as shortest round-trip text, strings quoted when needed.

@@ -180,6 +180,7 @@ nlohmann::json run_exploration(const ExploreInput& in, const ExploreConfig& c, c
   if (c.write_csv) {
     write_feature_csv(table, path("features.csv"), c.resolved());
     summary["outputs"].push_back("features.csv");
+    summary["outputs"].push_back("features.provenance.json");
   }
   write_result_json(path("summary.json"), summary, c.resolved());
   return summary;

@@ -88,7 +88,8 @@ FeatureTable load_feature_table(const std::string& path) {
 
 // Written directly rather than through JSON rows: tables have millions of rows.
 void write_feature_csv(const FeatureTable& t, const std::string& path, const nlohmann::json& config) {
-  std::string text = "# provenance: " + provenance(config).dump() + "\nvoxel,x,y,z";
+  write_json(provenance_sidecar(path), {{"provenance", provenance(config)}});
+  std::string text = "voxel,x,y,z";
   for (auto& c : t.columns) text += "," + csv_cell(c);
   text += "\n";
   int64_t nx = t.geometry.size[0], ny = t.geometry.size[1];

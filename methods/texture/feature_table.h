@@ -31,7 +31,8 @@ struct FeatureTable {
 
 void save_feature_table(const FeatureTable& t, const std::string& path);  // atomic
 FeatureTable load_feature_table(const std::string& path);  // runtime error naming the file when invalid
-// CSV with columns voxel, x, y, z, then the features, and a provenance comment line.
+// CSV with columns voxel, x, y, z, then the features (plain, for pandas), and its
+// provenance sidecar features.provenance.json.
 void write_feature_csv(const FeatureTable& t, const std::string& path, const nlohmann::json& config);
 
 }  // namespace stenomap::texture

@@ -28,6 +28,16 @@ TEST_CASE("CSV takes the union of columns in first-seen order and quotes where n
   CHECK(csv == "a,b,c\n1,\"x,y\",\n2.5,,true\n");
 }
 
+TEST_CASE("a result CSV is plain (header first, no comment lines); its provenance is a sidecar", "[results]") {
+  test::TempDir tmp;
+  write_result_csv(tmp / "results.csv", {{{"dataset", "d1"}, {"E_FP", 3}}}, {{"name", "exp"}});
+  CHECK(test::read_file(tmp / "results.csv") == "E_FP,dataset\n3,d1\n");  // JSON keys sorted
+  CHECK(provenance_sidecar(tmp / "results.csv") == tmp / "results.provenance.json");
+  const auto side = read_json(tmp / "results.provenance.json");
+  CHECK(side["provenance"]["config"]["name"] == "exp");
+  CHECK(side["provenance"]["code_version"].get<std::string>() == code_version());
+}
+
 TEST_CASE("full_extension keeps .nii.gz whole and temporary siblings keep it", "[results]") {
   CHECK(full_extension("/a/b/ct.NII.GZ") == ".nii.gz");
   CHECK(full_extension("map.mha") == ".mha");

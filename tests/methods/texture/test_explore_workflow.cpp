@@ -79,9 +79,8 @@ TEST_CASE("explore reuses its cached features, writes the same selection again a
   REQUIRE(again["selected_voxels"] == first["selected_voxels"]);
   REQUIRE(test::read_file(dir / "roi/selection.mha") == labels);
   std::string csv = test::read_file(dir / "roi/features.csv");
-  REQUIRE(csv.find("\nvoxel,x,y,z,radius,mean,std,energy,contrast,correlation,homogeneity,entropy,idm\n") !=
-          std::string::npos);
-  REQUIRE(size_t(std::count(csv.begin(), csv.end(), '\n')) == again["feature_voxels"].get<size_t>() + 2);
+  REQUIRE(csv.rfind("voxel,x,y,z,radius,mean,std,energy,contrast,correlation,homogeneity,entropy,idm\n", 0) == 0);
+  REQUIRE(size_t(std::count(csv.begin(), csv.end(), '\n')) == again["feature_voxels"].get<size_t>() + 1);
 }
 
 TEST_CASE("explore refuses a truth on another grid in one line", "[explore][workflow]") {

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <random>
 
+#include "framework/util/results.h"
 #include "methods/texture/features.h"
 #include "tests/support.h"
 
@@ -85,9 +86,9 @@ TEST_CASE("features are deterministic and the binary table round-trips exactly",
   REQUIRE(c.geometry.same_grid(a.geometry));
   write_feature_csv(a, dir / "f.csv", o.to_json());
   std::string csv = test::read_file(dir / "f.csv");
-  REQUIRE(csv.find("\nvoxel,x,y,z,radius,mean,std,energy,contrast,correlation,homogeneity,entropy,idm\n") !=
-          std::string::npos);
-  REQUIRE(std::count(csv.begin(), csv.end(), '\n') == long(a.rows()) + 2);
+  REQUIRE(csv.rfind("voxel,x,y,z,radius,mean,std,energy,contrast,correlation,homogeneity,entropy,idm\n", 0) == 0);
+  REQUIRE(std::count(csv.begin(), csv.end(), '\n') == long(a.rows()) + 1);  // plain: header and rows
+  REQUIRE(read_json(dir / "f.provenance.json")["provenance"]["config"] == o.to_json());
 }
 
 TEST_CASE("a truncated or foreign feature table is refused with the file named", "[features]") {
