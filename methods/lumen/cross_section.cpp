@@ -34,6 +34,8 @@ constexpr double kMaxSectorDrop = 0.5;
 // The lumen level: the median within this of the centreline (a blurred small vessel
 // falls off well before half its radius).
 constexpr double kCoreRadiusMm = 0.3;
+// A neighbouring lumen's blur reaches this far beyond its radius.
+constexpr double kNeighbourHaloMm = 0.5;
 
 // The cross-section grid at a centreline point: (2m+1)^2 samples every h mm over
 // [-radius, radius]^2 (the ring and core levels).
@@ -115,7 +117,14 @@ SampledDisc sample_disc(const Volume<float>& ct, const CentrelinePoint& cp, doub
 // from the point; smooth = 3 x 3 box over (ray, radius), wide = 5 x 5 (the background).
 struct RayFan {
   int nr = 0, m = 0;
+  double h = 0;
+  std::array<double, 3> u{}, w{};
   std::vector<double> raw_, smooth_, wide_;
+  std::array<double, 3> position(const CentrelinePoint& cp, int j, int i) const {
+    const double t = 2 * M_PI * j / nr, r = i * h, cu = r * std::cos(t), cw = r * std::sin(t);
+    return {cp.position_mm[0] + cu * u[0] + cw * w[0], cp.position_mm[1] + cu * u[1] + cw * w[1],
+            cp.position_mm[2] + cu * u[2] + cw * w[2]};
+  }
   size_t at(int j, int i) const { return static_cast<size_t>(j) * m + i; }
   double raw(int j, int i) const { return raw_[at(j, i)]; }
   double smooth(int j, int i) const { return smooth_[at(j, i)]; }
@@ -144,8 +153,9 @@ RayFan sample_rays(const Volume<float>& ct, const CentrelinePoint& cp, int nr, d
   RayFan f;
   f.nr = nr;
   f.m = static_cast<int>(std::ceil(length / h)) + 1;
-  Vec u, w;
-  basis(cp.tangent, u, w);
+  f.h = h;
+  basis(cp.tangent, f.u, f.w);
+  const Vec &u = f.u, &w = f.w;
   f.raw_.resize(static_cast<size_t>(nr) * f.m);
   for (int j = 0; j < nr; ++j) {
     const double t = 2 * M_PI * j / nr, cu = std::cos(t), cw = std::sin(t);
@@ -163,8 +173,22 @@ RayFan sample_rays(const Volume<float>& ct, const CentrelinePoint& cp, int nr, d
 
 // One cross-section by rays (cross_section.h): the limit of each ray, then the
 // partial-volume integral of the lumen fraction up to it, without the calcium's rim.
+// The neighbours' points within reach of a centreline point (their lumen can meet a ray).
+struct NearbyLumen {
+  std::vector<std::array<double, 3>> points;
+  std::vector<double> radius;
+  bool inside(const std::array<double, 3>& x) const {
+    for (size_t q = 0; q < points.size(); ++q) {
+      const double dx = x[0] - points[q][0], dy = x[1] - points[q][1], dz = x[2] - points[q][2];
+      const double r = radius[q] + kNeighbourHaloMm;
+      if (dx * dx + dy * dy + dz * dz < r * r) return true;
+    }
+    return false;
+  }
+};
+
 void measure_rays(const Volume<float>& ct, const CentrelinePoint& cp, double r_loc, const CrossSectionParams& p,
-                  CrossSection& cs) {
+                  const NearbyLumen& nearby, CrossSection& cs) {
   const int nr = std::max(8, p.rays);
   const double h = p.sample_mm, dtheta = 2 * M_PI / nr;
   const double search = r_loc + p.disc_margin_mm;  // the edge lies within
@@ -182,6 +206,7 @@ void measure_rays(const Volume<float>& ct, const CentrelinePoint& cp, double r_l
       if (f.smooth(j, i) >= C) section_calcium = true;
   const double event_hu = section_calcium ? bright_hu : C;
   std::vector<double> limit(nr, 0.0), b(nr, B);
+  std::vector<uint8_t> masked(nr, 0);
   std::vector<std::array<double, 2>> calcium;  // in-plane positions of calcium samples
   for (int j = 0; j < nr; ++j) {
     // Walking out, the first event: calcium, or the drop below the half level (the edge).
@@ -226,6 +251,10 @@ void measure_rays(const Volume<float>& ct, const CentrelinePoint& cp, double r_l
     const double t = 2 * M_PI * j / nr;
     for (int i = 0; i < f.m; ++i)
       if (f.smooth(j, i) >= C) calcium.push_back({i * h * std::cos(t), i * h * std::sin(t)});
+    // A ray that runs into a neighbouring lumen before it ends measures that lumen.
+    if (!nearby.points.empty())
+      for (int i = 0; i * h <= limit[j] + p.edge_margin_mm && i < f.m && !masked[j]; ++i)
+        masked[j] = nearby.inside(f.position(cp, j, i));
   }
 
   // Calcium's blurred tail (its blooming) raises the tissue beside it towards the lumen
@@ -238,7 +267,10 @@ void measure_rays(const Volume<float>& ct, const CentrelinePoint& cp, double r_l
     return false;
   };
   double area = 0;
+  int kept = 0;
   for (int j = 0; j < nr; ++j) {
+    if (masked[j]) continue;
+    ++kept;
     bool holds_calcium = false;
     for (int i = 0; i < f.m; ++i) {
       const double lo = std::max(0.0, (i - 0.5) * h), hi = std::min(limit[j], (i + 0.5) * h);
@@ -252,13 +284,17 @@ void measure_rays(const Volume<float>& ct, const CentrelinePoint& cp, double r_l
       for (int i = 0; i < f.m; ++i)
         if (f.smooth(j, i) >= bright_hu) cs.calcium_mm2 += std::max(0.125 * h, i * h) * h * dtheta;
   }
-  cs.area_mm2 = std::max(area, 0.0);
+  cs.masked_share = 1.0 - double(kept) / nr;
+  const double scale = kept > 0 ? double(nr) / kept : 0.0;
+  cs.area_mm2 = std::max(area, 0.0) * scale;
+  cs.calcium_mm2 *= scale;
 }
 
 }  // namespace
 
 std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const Branch& branch,
-                                                 const CrossSectionParams& p) {
+                                                 const CrossSectionParams& p,
+                                                 const std::vector<NeighbourLumen>& neighbours) {
   const size_t n = branch.points.size();
   std::vector<double> arc(n), radius(n);
   for (size_t k = 0; k < n; ++k) arc[k] = branch.points[k].arc_mm, radius[k] = branch.points[k].radius_mm;
@@ -312,7 +348,16 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
     // Calcium is brighter than blood by a share of the contrast, and by enough noise
     // sigmas that noise in the lumen is not calcium.
     cs.calcium_hu = std::max(calcium_threshold(B[k], L[k], p.calcium_factor), L[k] + p.calcium_noise_sigmas * sigma[k]);
-    measure_rays(ct, branch.points[k], std::max(r_local[k], 0.5), p, cs);
+    const double r = std::max(r_local[k], 0.5), reach = r + p.disc_margin_mm + 2 * p.edge_margin_mm;
+    NearbyLumen nearby;
+    for (const NeighbourLumen& nb : neighbours)
+      for (size_t q = 0; q < nb.points_mm.size(); ++q) {
+        const auto& a = nb.points_mm[q];
+        const auto& c = branch.points[k].position_mm;
+        const double d = std::hypot(a[0] - c[0], a[1] - c[1], a[2] - c[2]);
+        if (d < reach + nb.radius_mm[q]) nearby.points.push_back(a), nearby.radius.push_back(nb.radius_mm[q]);
+      }
+    measure_rays(ct, branch.points[k], r, p, nearby, cs);
   }
   return out;
 }

@@ -48,10 +48,21 @@ struct CrossSection {
   double noise_hu = 0;          // the ring's robust noise sigma
   double centre_hu = 0;         // the core level at this point
   double disc_radius_mm = 0;
+  double masked_share = 0;      // of the rays, run into a neighbouring branch's lumen
 };
 
+// Another branch's lumen near this one (the parent at a side branch's origin, a child
+// where it leaves): a tube of centreline points and radii (mm).
+struct NeighbourLumen {
+  std::vector<std::array<double, 3>> points_mm;
+  std::vector<double> radius_mm;
+};
+
+// A ray that enters a neighbour's lumen before its edge is masked; the area is that of
+// the other rays, scaled to the whole circle (a side branch is measured up to its origin).
 std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const Branch& branch,
-                                                 const CrossSectionParams& p);
+                                                 const CrossSectionParams& p,
+                                                 const std::vector<NeighbourLumen>& neighbours = {});
 
 // Trilinear sample at a physical point (continuous index clamped to the grid).
 float sample_trilinear(const Volume<float>& v, const std::array<double, 3>& point_mm);

@@ -6,14 +6,17 @@
 namespace stenomap {
 namespace {
 
-std::vector<double> gaussian_smooth(const std::vector<double>& v, const std::vector<double>& arc, double sigma) {
+// Gaussian smoothing along the arc over the `use` points only (others keep their value).
+std::vector<double> gaussian_smooth(const std::vector<double>& v, const std::vector<double>& arc, double sigma,
+                                    const std::vector<uint8_t>& use) {
   if (sigma <= 0) return v;
-  std::vector<double> out(v.size());
+  std::vector<double> out(v);
   for (size_t k = 0; k < v.size(); ++k) {
+    if (!use[k]) continue;
     double acc = 0, ws = 0;
     for (size_t j = 0; j < v.size(); ++j) {
       const double d = arc[j] - arc[k];
-      if (std::abs(d) > 3 * sigma) continue;
+      if (!use[j] || std::abs(d) > 3 * sigma) continue;
       const double w = std::exp(-0.5 * d * d / (sigma * sigma));
       acc += w * v[j];
       ws += w;
@@ -62,7 +65,8 @@ BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections
     const bool in_parent = arc[k] < excluded_start_mm;
     const bool at_start = arc[k] < p.end_margin_mm;
     const bool at_end = arc[k] > total - p.end_margin_mm;
-    if (in_parent || at_start || at_end) pr.measurable[k] = 0;
+    const bool masked = pr.sections[k].masked_share > p.max_masked_share;
+    if (in_parent || at_start || at_end || masked) pr.measurable[k] = 0;
   }
   // The reference is fitted away from junctions, where a side branch's lumen inflates
   // the cross-section.
@@ -86,8 +90,8 @@ BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections
     g[k] = 1.0 - pr.diameter_mm[k] / ref[k];
     ga[k] = 1.0 - a / a_ref;
   }
-  g = gaussian_smooth(g, arc, p.degree_smooth_mm);
-  ga = gaussian_smooth(ga, arc, p.degree_smooth_mm);
+  g = gaussian_smooth(g, arc, p.degree_smooth_mm, pr.measurable);
+  ga = gaussian_smooth(ga, arc, p.degree_smooth_mm, pr.measurable);
   pr.degree.resize(n);
   pr.area_degree.resize(n);
   for (size_t k = 0; k < n; ++k) {

@@ -26,6 +26,7 @@ struct LesionParams {
   double reference_window_mm = 0, healthy_drop = 0, degree_smooth_mm = 0;
   double run_threshold = 0, merge_gap_mm = 0, min_degree = 0, end_margin_mm = 0;
   double significant_degree = 0;  // T_constrict: a lesion at or above it is significant
+  double max_masked_share = 0;    // a section with more of its rays in a neighbour's lumen is not measured
 };
 
 // A branch's profile: per point of the branch.

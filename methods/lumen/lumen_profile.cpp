@@ -118,9 +118,10 @@ LumenProfileParams LumenProfileParams::from(const ParamSet& s) {
                      static_cast<int>(s.get_int("rays"))};
   p.lesions = {s.get_float("reference_window_mm"), s.get_float("healthy_drop"), s.get_float("degree_smooth_mm"),
                s.get_float("run_threshold"),       s.get_float("merge_gap_mm"), s.get_float("min_degree"),
-               s.get_float("end_margin_mm"),       s.get_float("T_constrict")};
+               s.get_float("end_margin_mm"),       s.get_float("T_constrict"),  s.get_float("max_masked_share")};
   p.min_contrast_fraction = s.get_float("min_contrast_fraction");
   p.map_taper = s.get_float("map_taper");
+  p.mask_neighbours = s.get_bool("mask_neighbours");
   const auto& seeds = s.get_floats("seeds_mm");
   if (seeds.size() % 3 != 0)
     throw usage_error("seeds_mm", fmt::format("expected x,y,z triples in mm, got {} numbers", seeds.size()));
@@ -158,6 +159,8 @@ ParamSchema lumen_profile_params() {
       float_param("run_threshold", 0.25, 0, 1, "", "a lesion extends over the points with degree >= this"),
       float_param("merge_gap_mm", 1.0, 0, 20, "mm", "lesion runs closer than this are one lesion"),
       float_param("min_degree", 0.3, 0, 1, "", "lesions with a lower peak degree are not listed"),
+      bool_param("mask_neighbours", true, "rays that run into a parent's or child's lumen are masked, so a side branch is measured up to its origin (else its first parent radius + own radius + disc_margin_mm are not measured)"),
+      float_param("max_masked_share", 0.5, 0, 1, "", "a cross-section with more of its rays masked is not measured"),
       float_param("map_taper", 0.05, 0, 0.5, "", "the map's value falls by this share of the degree from a lesion's centreline to its wall (its peak lies on the centreline)"),
       float_param("T_constrict", 0.45, 0, 1, "", "a lesion is significant at this degree (chosen on test9); the map's detection threshold"),
       float_list_param("seeds_mm", {}, std::nullopt, std::nullopt, "mm", "optional x,y,z seed points (patient frame): only trees through them"),
@@ -203,10 +206,26 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
     for (size_t k = 0; k < parent.points.size(); ++k)
       if (std::abs(parent.points[k].arc_mm - at) <= zone) junction[br.parent][k] = 1;
   }
+  // Each branch's cross-sections mask the rays that run into its parent's or its
+  // children's lumen.
+  std::vector<NeighbourLumen> lumen(nb);
+  for (size_t b = 0; b < nb; ++b)
+    for (const auto& pt : r.tree.branches[b].points) {
+      lumen[b].points_mm.push_back(pt.position_mm);
+      lumen[b].radius_mm.push_back(pt.radius_mm);
+    }
+  std::vector<std::vector<NeighbourLumen>> neighbours(nb);
+  if (p.mask_neighbours)
+    for (size_t b = 0; b < nb; ++b) {
+      const int parent = r.tree.branches[b].parent;
+      if (parent < 0) continue;
+      neighbours[b].push_back(lumen[parent]);
+      neighbours[parent].push_back(lumen[b]);
+    }
   tbb::parallel_for(size_t{0}, nb, [&](size_t b) {
     const Branch& br = r.tree.branches[b];
-    r.profiles[b] = branch_profile(br, measure_cross_sections(ct, br, p.cross_section), excluded[b],
-                                   junction[b], p.lesions);
+    r.profiles[b] = branch_profile(br, measure_cross_sections(ct, br, p.cross_section, neighbours[b]),
+                                   p.mask_neighbours ? 0.0 : excluded[b], junction[b], p.lesions);
   });
   drop_low_contrast(r, p.min_contrast_fraction);
   for (size_t b = 0; b < r.tree.branches.size(); ++b) {

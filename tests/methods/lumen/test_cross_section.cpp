@@ -110,3 +110,35 @@ TEST_CASE("non-calcified plaque is the background of a stenosed lumen's edge", "
     CHECK(cs[cs.size() / 2].calcium_mm2 == 0);
   }
 }
+
+TEST_CASE("a side branch is measured up to its origin: rays into the parent's lumen are masked", "[lumen][section]") {
+  // Parent: radius 1.5 mm along x; side branch: radius 1 mm leaving it at 60 degrees at
+  // x = 12 mm. Near the origin the side branch's rays towards the parent see its blood;
+  // masked, the side branch is measured from 2.5 mm of arc (before: parent radius + own
+  // radius + disc margin = 4 mm were not measured).
+  const double rp = 1.5, rc = 1.0, c60 = 0.5, s60 = std::sqrt(3.0) / 2;
+  auto v = straight_scene(0.4, [&](double x, double y, double z) {
+    const double along = (x - 12) * c60 + y * s60;  // on the side branch's axis
+    const double off = std::hypot((x - 12) - along * c60, y - along * s60, z);
+    const bool in_child = along >= 0 && off < rc;
+    return std::hypot(y, z) < rp || in_child ? 400.0 : -100.0;
+  });
+  Branch child;
+  for (double s = 0; s <= 9.0; s += 0.25) child.points.push_back({{12 + s * c60, s * s60, 0}, {c60, s60, 0}, rc, s});
+  NeighbourLumen parent;
+  for (double x = 0; x <= 25; x += 0.25) parent.points_mm.push_back({x, 0, 0}), parent.radius_mm.push_back(rp);
+  const auto p = section_defaults();
+  const auto plain = measure_cross_sections(v, child, p), masked = measure_cross_sections(v, child, p, {parent});
+  auto diameter = [](const CrossSection& cs) { return 2 * std::sqrt(cs.area_mm2 / std::numbers::pi); };
+  for (size_t k = 0; k < child.points.size(); ++k) {
+    const double s = child.points[k].arc_mm;
+    CAPTURE(s, masked[k].masked_share);
+    if (s < rp / s60) CHECK(masked[k].masked_share > 0.5);  // its centre lies in the parent's lumen
+    if (s >= 2.5 && s <= 6) {
+      CHECK(masked[k].masked_share <= 0.5);
+      CHECK(diameter(masked[k]) == Approx(2 * rc).epsilon(0.05));
+    }
+    // 0.7 mm outside the parent's lumen the unmasked rays still take its blood (2.22 mm).
+    if (std::abs(s - 2.5) < 1e-9) CHECK(diameter(plain[k]) > diameter(masked[k]) + 0.15);
+  }
+}
