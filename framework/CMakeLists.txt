@@ -10,7 +10,8 @@ target_include_directories(stenomap_util PUBLIC ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(stenomap_util PUBLIC fmt::fmt nlohmann_json::nlohmann_json TBB::tbb
   PRIVATE Eigen3::Eigen yaml-cpp stenomap_opencv)
 
-add_library(stenomap_volume STATIC volume/volume.cpp volume/morphology.cpp volume/distance_transform.cpp volume/gaussian_blur.cpp)
+add_library(stenomap_volume STATIC volume/volume.cpp volume/morphology.cpp volume/distance_transform.cpp volume/gaussian_blur.cpp
+            volume/interpolate.cpp)
 target_link_libraries(stenomap_volume PUBLIC stenomap_util)
 
 add_library(stenomap_registry STATIC registry/parameter.cpp registry/registry.cpp)

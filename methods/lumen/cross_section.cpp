@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "framework/volume/interpolate.h"
 #include "methods/lumen/intensity_model.h"
 
 namespace stenomap {
@@ -53,28 +54,6 @@ struct SampledDisc {
 
 }  // namespace
 
-float sample_trilinear(const Volume<float>& v, const std::array<double, 3>& point_mm) {
-  const auto c = v.geometry().to_index(point_mm);
-  int64_t i0[3];
-  double f[3];
-  for (int a = 0; a < 3; ++a) {
-    const double n = static_cast<double>(v.geometry().size[a]);
-    const double x = std::clamp(c[a], 0.0, n - 1);
-    i0[a] = std::min<int64_t>(static_cast<int64_t>(x), v.geometry().size[a] - 2 < 0 ? 0 : v.geometry().size[a] - 2);
-    f[a] = x - i0[a];
-  }
-  auto at = [&](int dx, int dy, int dz) {
-    const int64_t x = std::min(i0[0] + dx, v.nx() - 1), y = std::min(i0[1] + dy, v.ny() - 1),
-                  z = std::min(i0[2] + dz, v.nz() - 1);
-    return double(v(x, y, z));
-  };
-  const double c00 = at(0, 0, 0) + f[0] * (at(1, 0, 0) - at(0, 0, 0));
-  const double c10 = at(0, 1, 0) + f[0] * (at(1, 1, 0) - at(0, 1, 0));
-  const double c01 = at(0, 0, 1) + f[0] * (at(1, 0, 1) - at(0, 0, 1));
-  const double c11 = at(0, 1, 1) + f[0] * (at(1, 1, 1) - at(0, 1, 1));
-  const double c0 = c00 + f[1] * (c10 - c00), c1 = c01 + f[1] * (c11 - c01);
-  return static_cast<float>(c0 + f[2] * (c1 - c0));
-}
 
 std::vector<double> running_quantile(const std::vector<double>& values, const std::vector<double>& arc_mm,
                                      double half_window_mm, double q, const std::vector<uint8_t>* use) {
@@ -107,7 +86,7 @@ SampledDisc sample_disc(const Volume<float>& ct, const CentrelinePoint& cp, doub
       const double a = (i - g.m) * h, b = (j - g.m) * h;
       const Vec x{cp.position_mm[0] + a * u[0] + b * w[0], cp.position_mm[1] + a * u[1] + b * w[1],
                   cp.position_mm[2] + a * u[2] + b * w[2]};
-      g.raw[g.at(i, j)] = sample_trilinear(ct, x);
+      g.raw[g.at(i, j)] = sample_linear(ct, x);
     }
   return g;
 }
@@ -161,7 +140,7 @@ RayFan sample_rays(const Volume<float>& ct, const CentrelinePoint& cp, int nr, d
     const double t = 2 * M_PI * j / nr, cu = std::cos(t), cw = std::sin(t);
     for (int i = 0; i < f.m; ++i) {
       const double r = i * h;
-      f.raw_[f.at(j, i)] = sample_trilinear(ct, {cp.position_mm[0] + r * (cu * u[0] + cw * w[0]),
+      f.raw_[f.at(j, i)] = sample_linear(ct, {cp.position_mm[0] + r * (cu * u[0] + cw * w[0]),
                                                  cp.position_mm[1] + r * (cu * u[1] + cw * w[1]),
                                                  cp.position_mm[2] + r * (cu * u[2] + cw * w[2])});
     }

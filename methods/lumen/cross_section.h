@@ -64,9 +64,6 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
                                                  const CrossSectionParams& p,
                                                  const std::vector<NeighbourLumen>& neighbours = {});
 
-// Trilinear sample at a physical point (continuous index clamped to the grid).
-float sample_trilinear(const Volume<float>& v, const std::array<double, 3>& point_mm);
-
 // A robust statistic of `values` over the points within +-half_window_mm of each
 // point's arc; `q` in [0, 1] is the quantile (0.5: running median).
 std::vector<double> running_quantile(const std::vector<double>& values, const std::vector<double>& arc_mm,
