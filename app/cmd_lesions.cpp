@@ -16,16 +16,6 @@
 #include "methods/lumen/lumen_profile.h"
 
 namespace stenomap::cli {
-namespace {
-
-// "lesions.json" -> "lesions" + suffix, beside it.
-std::string beside(const std::string& json_path, const std::string& suffix) {
-  std::string stem = json_path;
-  if (stem.size() > 5 && stem.compare(stem.size() - 5, 5, ".json") == 0) stem.resize(stem.size() - 5);
-  return stem + suffix;
-}
-
-}  // namespace
 
 Command lesions_command(CLI::App& parent) {
   auto* app = parent.add_subcommand(
@@ -71,9 +61,9 @@ Command lesions_command(CLI::App& parent) {
             doc["T_constrict"] = p.lesions.significant_degree;
             doc["seconds"] = secs;
             write_result_json(o->out, doc, config);
-            write_text_atomically(beside(o->out, ".csv"), lesions_csv(r));
-            write_text_atomically(beside(o->out, ".centrelines.csv"), centrelines_csv(r));
-            write_json(beside(o->out, ".centrelines.mrk.json"), slicer_markups(r.tree));
+            write_text_atomically(lesion_file_beside(o->out, ".csv"), lesions_csv(r));
+            write_text_atomically(lesion_file_beside(o->out, ".centrelines.csv"), centrelines_csv(r));
+            write_json(lesion_file_beside(o->out, ".centrelines.mrk.json"), slicer_markups(r.tree));
             if (!o->map.empty()) {
               write_volume(r.map, o->map);
               write_result_json(o->map + ".json",

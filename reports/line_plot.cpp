@@ -68,9 +68,19 @@ void draw_series(SvgWriter& svg, const PlotSeries& s, const Frame& f) {
     svg.polyline(pixels, s.label, fmt::format(R"(fill="none" stroke="{}" stroke-width="1" stroke-opacity="0.4")", s.colour));
     return;
   }
-  svg.polyline(pixels, s.label, fmt::format(R"(fill="none" stroke="{}" stroke-width="2.5")", s.colour));
+  svg.polyline(pixels, s.label,
+               fmt::format(R"(fill="none" stroke="{}" stroke-width="2.5"{})", s.colour, s.dashed ? R"( stroke-dasharray="6 4")" : ""));
+  if (!s.markers) return;
   for (size_t i = 0; i < pixels.size(); ++i)
     svg.circle(pixels[i], 3.5, i < s.tooltips.size() ? s.tooltips[i] : s.label, fmt::format(R"(fill="{}")", s.colour));
+}
+
+void draw_bands(SvgWriter& svg, const LinePlot& plot, const Frame& f) {
+  for (const auto& b : plot.bands) {
+    const Point2 a = f.at({std::min(b.x0, b.x1), f.y.hi}), c = f.at({std::max(b.x0, b.x1), f.y.lo});
+    svg.rect(a, std::max(c.x - a.x, 1.0), c.y - a.y, fmt::format(R"(fill="{}" fill-opacity="0.15" stroke="none")", b.colour));
+    svg.text({(a.x + c.x) / 2, a.y + 13}, b.label, fmt::format(R"(text-anchor="middle" font-size="11" fill="{}")", b.colour));
+  }
 }
 
 void draw_legend(SvgWriter& svg, const LinePlot& plot) {
@@ -78,7 +88,8 @@ void draw_legend(SvgWriter& svg, const LinePlot& plot) {
   for (const auto& s : plot.series) {
     if (!s.emphasised) continue;
     const double x = kWidth - kRight + 12;
-    svg.line({x, y}, {x + 20, y}, fmt::format(R"(stroke="{}" stroke-width="2.5")", s.colour));
+    svg.line({x, y}, {x + 20, y},
+             fmt::format(R"(stroke="{}" stroke-width="2.5"{})", s.colour, s.dashed ? R"( stroke-dasharray="6 4")" : ""));
     svg.text({x + 26, y + 4}, s.label, "");
     y += 18;
   }
@@ -118,6 +129,7 @@ std::string render_svg(const LinePlot& plot) {
 
   SvgWriter svg(kWidth, kHeight);
   draw_axes(svg, plot, f, xt, yt);
+  draw_bands(svg, plot, f);
   for (const auto& s : plot.series)
     if (!s.emphasised) draw_series(svg, s, f);
   for (const auto& s : plot.series)

@@ -1,7 +1,7 @@
 #pragma once
 // A line plot in data coordinates, drawn as a standalone SVG: axes with round-number
-// ticks, one polyline per series, markers with hover tooltips on emphasised series
-// and a legend listing them.
+// ticks, shaded labelled bands of x, one polyline per series, markers with hover
+// tooltips on emphasised series and a legend listing them.
 #include <optional>
 #include <string>
 #include <utility>
@@ -17,6 +17,15 @@ struct PlotSeries {
   std::vector<std::string> tooltips;  // one per point, for emphasised series
   std::string colour = "#1f77b4";
   bool emphasised = true;             // thick with markers and a legend entry; otherwise a thin faint line
+  bool markers = true;                // emphasised: a marker (with its tooltip) per point
+  bool dashed = false;
+};
+
+// A shaded range of x (a lesion along a vessel) with a label at the top of the plot.
+struct PlotBand {
+  double x0 = 0, x1 = 0;
+  std::string label;
+  std::string colour = "#d62728";
 };
 
 struct LinePlot {
@@ -25,6 +34,7 @@ struct LinePlot {
   std::vector<std::pair<double, std::string>> x_ticks;  // fixed ticks (categories); empty: round numbers
   std::optional<std::pair<double, double>> y_range;     // empty: from the data, 0 included
   bool x_from_zero = false;                             // the x axis starts at 0 (counts, rates)
+  std::vector<PlotBand> bands;                          // drawn under the series
 };
 
 // A round tick step (1, 2 or 5 times a power of ten) giving about `about` steps over [lo, hi].

@@ -77,4 +77,24 @@ ImageDifference compare(const Image& a, const Image& b, int threshold) {
   return d;
 }
 
+void blit(Image& dst, const Image& src, int x, int y) {
+  for (int j = 0; j < src.height; ++j)
+    for (int i = 0; i < src.width; ++i) {
+      const int X = x + i, Y = y + j;
+      if (X < 0 || Y < 0 || X >= dst.width || Y >= dst.height) continue;
+      std::copy_n(src.pixel(i, j), 3, dst.pixel(X, Y));
+    }
+}
+
+void draw_line(Image& image, int x0, int y0, int x1, int y1, Rgb c) {
+  cv::Mat m(image.height, image.width, CV_8UC3, image.rgb.data());
+  cv::line(m, {x0, y0}, {x1, y1}, cv::Scalar(to_unorm8(c.r), to_unorm8(c.g), to_unorm8(c.b)), 1, cv::LINE_8);
+}
+
+void draw_text(Image& image, const std::string& text, int x, int baseline_y, Rgb c, double scale) {
+  cv::Mat m(image.height, image.width, CV_8UC3, image.rgb.data());  // RGB order: the scalar is (r, g, b)
+  cv::putText(m, text, {x, baseline_y}, cv::FONT_HERSHEY_SIMPLEX, scale,
+              cv::Scalar(to_unorm8(c.r), to_unorm8(c.g), to_unorm8(c.b)), 1, cv::LINE_AA);
+}
+
 }  // namespace stenomap::render

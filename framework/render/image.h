@@ -21,6 +21,11 @@ struct Image {
   void set(int x, int y, Rgb c);
 };
 
+// Drawing on an image (annotations of the reading views); all clip at the borders.
+void blit(Image& dst, const Image& src, int x, int y);              // src's top-left at (x, y)
+void draw_line(Image& image, int x0, int y0, int x1, int y1, Rgb colour);
+void draw_text(Image& image, const std::string& text, int x, int baseline_y, Rgb colour, double scale = 0.4);
+
 // [0,1] to 0..255, rounded to nearest and clamped (the same rule as an RGBA8 framebuffer).
 uint8_t to_unorm8(float v);
 

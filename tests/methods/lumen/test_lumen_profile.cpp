@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "framework/registry/registry.h"
+#include "framework/render/cpr.h"
 #include "methods/lumen/intensity_model.h"
 #include "methods/lumen/lesion_files.h"
 #include "methods/lumen/lumen_profile.h"
@@ -105,6 +106,41 @@ TEST_CASE("the map's peak voxel lies on the lesion's centreline, at its degree",
   CHECK(distance(peak_mm, worst.centre_mm) <= 1.0);
   CHECK(r.map[at] == Approx(worst.degree).margin(0.02));
   CHECK(d.truth[at] > 0);
+}
+
+TEST_CASE("in the straightened CPR the narrowest row lies within 1 mm of the stenosis's arc", "[lumen][cpr]") {
+  const PhantomDataset d = generate_phantoms("three_stenoses", 1, {"length_mm=40", "background_hu=-100"}).front();
+  const LumenProfileResult r = detect_lesions(d.image, defaults());
+  REQUIRE(!r.lesions.empty());
+  for (const Lesion& l : r.lesions) {
+    if (!l.significant) continue;
+    const Branch& b = r.tree.branches[l.branch];
+    std::vector<std::array<double, 3>> points;
+    for (const auto& p : b.points) points.push_back(p.position_mm);
+    render::CprOptions o;
+    o.pixel_mm = 0.2;
+    o.half_width_mm = 3;
+    o.window = 600;  // grey 0.5 at 100 HU: half way between tissue (-100) and blood
+    o.level = 100;
+    const render::Image cpr = render::render_straightened_cpr(d.image, render::CprPath(points), o);
+    // The truth: the arc of the branch point nearest the phantom's stenosis centre.
+    double truth_arc = 0, nearest = 1e9;
+    for (const auto& s : d.meta["stenoses"]) {
+      std::array<double, 3> c{s["centre_mm"][0].get<double>(), s["centre_mm"][1].get<double>(), s["centre_mm"][2].get<double>()};
+      for (const auto& p : b.points)
+        if (distance(p.position_mm, c) < nearest) nearest = distance(p.position_mm, c), truth_arc = p.arc_mm;
+    }
+    int narrowest = -1, least = 1 << 30;
+    for (int row = 0; row < cpr.height; ++row) {
+      if (std::abs(row * o.pixel_mm - truth_arc) > 5) continue;
+      int bright = 0;
+      for (int x = 0; x < cpr.width; ++x) bright += cpr.pixel(x, row)[0] > 128;
+      if (bright < least) least = bright, narrowest = row;
+    }
+    CAPTURE(l.id, l.degree, truth_arc, l.centre);
+    CHECK(std::abs(narrowest * o.pixel_mm - truth_arc) <= 1.0);
+    CHECK(std::abs(b.points[l.centre].arc_mm - truth_arc) <= 1.0);
+  }
 }
 
 TEST_CASE("a calcified 70 % stenosis is found, significant, and classed calcified", "[lumen]") {
