@@ -21,7 +21,7 @@ add_library(stenomap_config STATIC config/experiment.cpp config/yaml_reader.cpp)
 target_link_libraries(stenomap_config PUBLIC stenomap_registry yaml-cpp)
 
 # The only ITK-heavy target of the core; keep ITK includes in few files.
-add_library(stenomap_io STATIC io/image_io.cpp)
+add_library(stenomap_io STATIC io/image_io.cpp io/header_check.cpp)
 target_link_libraries(stenomap_io PUBLIC stenomap_volume ${ITK_LIBRARIES})
 
 add_library(stenomap_sweep STATIC sweep/sweep_plan.cpp sweep/sweep_runner.cpp)

@@ -19,6 +19,7 @@
 #include <mutex>
 
 #include "framework/io/itk_bridge.h"
+#include "framework/io/header_check.h"
 #include "framework/util/atomic_file.h"
 #include "framework/util/error.h"
 
@@ -117,6 +118,7 @@ void check_metaimage_complete(const std::string& path, const itk::ImageIOBase& i
 }
 
 itk::ImageIOBase::Pointer open_io(const std::string& path) {
+  check_image_header(path);  // before ITK: some malformed headers make its readers hang
   auto io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::IOFileModeEnum::ReadMode);
   if (!io) throw runtime_error(path, "not a readable image (no ITK reader recognises it)");
   io->SetFileName(path);

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "framework/io/image_io.h"
+#include "framework/io/header_check.h"
 #include "framework/io/itk_bridge.h"
 #include "framework/util/error.h"
 #include "tests/support.h"
@@ -82,4 +83,51 @@ TEST_CASE("a failed write leaves no file behind and keeps an existing one", "[io
   size_t files = 0;
   for (auto& e : std::filesystem::directory_iterator(tmp.path)) files += e.is_regular_file();
   CHECK(files == 0);
+}
+
+TEST_CASE("malformed image headers are refused before ITK reads them, naming the key", "[io][bad-input]") {
+  test::TempDir tmp;
+  const std::string tail = "ElementType = MET_FLOAT\nElementDataFile = LOCAL\n";
+  struct Case {
+    const char* name;
+    std::string header;
+    const char* expected;
+  };
+  const std::vector<Case> cases = {
+      {"ndims_negative.mha", "ObjectType = Image\nNDims = -1\nDimSize = 8 10 12\n" + tail, "NDims = '-1'"},
+      {"ndims_huge.mha", "ObjectType = Image\nNDims = 99999\nDimSize = 8 10 12\n" + tail, "NDims = '99999'"},
+      {"ndims_word.mha", "NDims = three\nDimSize = 8 10 12\n" + tail, "NDims = 'three'"},
+      {"no_ndims.mha", "ObjectType = Image\nDimSize = 8 10 12\n" + tail, "no NDims"},
+      {"dims_short.mha", "NDims = 3\nDimSize = 8 10\n" + tail, "DimSize = '8 10': expected 3 integers"},
+      {"dims_zero.mha", "NDims = 3\nDimSize = 8 0 12\n" + tail, "DimSize = '8 0 12'"},
+      {"dims_huge.mha", "NDims = 3\nDimSize = 8 10 99999999999\n" + tail, "DimSize"},
+      {"spacing_nan.mha", "NDims = 3\nDimSize = 2 2 2\nElementSpacing = 1 nan 1\n" + tail, "ElementSpacing = '1 nan 1'"},
+      {"spacing_zero.mha", "NDims = 3\nDimSize = 2 2 2\nElementSpacing = 1 0 1\n" + tail, "ElementSpacing"},
+      {"nrrd_dim.nrrd", "NRRD0004\ntype: float\ndimension: -1\nsizes: 8 10 12\nencoding: raw\n\n", "dimension = '-1'"},
+      {"nrrd_sizes.nrrd", "NRRD0004\ntype: float\ndimension: 3\nsizes: 8 -10 12\nencoding: raw\n\n", "sizes = '8 -10 12'"},
+      {"nrrd_magic.nrrd", "NRRX0004\ndimension: 3\n\n", "NRRD000n"},
+  };
+  for (const auto& c : cases) {
+    CAPTURE(c.name);
+    test::write_file(tmp / c.name, c.header + std::string(64, '\0'));
+    try {
+      (void)read_header(tmp / c.name);
+      FAIL("accepted");
+    } catch (const std::exception& e) {
+      const std::string what = e.what();
+      CHECK(what.find(c.name) != std::string::npos);
+      CHECK(what.find(c.expected) != std::string::npos);
+    }
+  }
+  // A header without an end is refused at the limit, not read to the end of the disk.
+  std::string endless = "NDims = 3\n";
+  while (endless.size() <= kMaxHeaderBytes) endless += "Comment = padding padding padding padding\n";
+  test::write_file(tmp / "endless.mha", endless);
+  CHECK_THROWS_WITH(read_header(tmp / "endless.mha"), Catch::Contains("header longer than"));
+  // A well-formed header still reads.
+  const Volume<float> v = ramp<float>(oblique_geometry());
+  write_volume(v, tmp / "good.mha");
+  CHECK(read_header(tmp / "good.mha").geometry.size == v.geometry().size);
+  write_volume(v, tmp / "good.nrrd");
+  CHECK(read_header(tmp / "good.nrrd").geometry.size == v.geometry().size);
 }
