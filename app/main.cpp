@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "app/command.h"
+#include "framework/registry/parameter.h"
 #include "framework/util/error.h"
 #include "framework/util/progress.h"
 #include "framework/util/provenance.h"
@@ -30,6 +31,24 @@ int main(int argc, char** argv) {
   auto table = cli::command_table();
   std::stable_sort(table.begin(), table.end(), [](auto& a, auto& b) { return a.order < b.order; });
   for (const auto& entry : table) commands.push_back(entry.factory(app));
+
+  // The first word that is not a global option names the command: an unknown one is
+  // said as such, with the nearest command, not as a missing subcommand.
+  std::vector<std::string> names;
+  for (const auto& c : commands) names.push_back(c.app->get_name());
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--threads") {
+      ++i;
+      continue;
+    }
+    if (!word.empty() && word[0] == '-') continue;
+    if (std::find(names.begin(), names.end(), word) != names.end()) break;
+    const std::string hint = closest_name(word, names);
+    fmt::print(stderr, "stenomap: error: command line: unknown command '{}'{}; `stenomap --help` lists them\n", word,
+               hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint));
+    return 2;
+  }
 
   try {
     app.parse(argc, argv);

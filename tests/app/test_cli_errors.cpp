@@ -41,6 +41,8 @@ TEST_CASE("every bad input gives one clear error line, a non-zero exit and no ou
     v[4] = std::nanf("");
     write_volume(v, t / "nan.mha");
   }
+  test::write_file(t / "ndims.mha", "ObjectType = Image\nNDims = -1\nDimSize = 8 10 12\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n");
+  test::write_file(t / "ndims_huge.mha", "ObjectType = Image\nNDims = 99999\nDimSize = 8 10 12\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n");
   std::filesystem::create_directory(t / "folder");
   test::write_file(t / "syntax.yaml", "datasets: [a\n");
   test::write_file(t / "unknown_key.yaml", "datasets: [a]\npipline: {}\n");
@@ -70,7 +72,11 @@ TEST_CASE("every bad input gives one clear error line, a non-zero exit and no ou
        "--set T_constrict: value 2 is out of range"},
       {"missing config", "validate " + d + "/nope.yaml", 2, "nope.yaml: no such file"},
       {"bad option value", "convert a.mha b.mha --type double", 2, "--type"},
-      {"unknown subcommand", "frobnicate", 2, "stenomap: error: command line"},
+      {"unknown subcommand", "frobnicate", 2, "unknown command 'frobnicate'"},
+      {"mistyped subcommand", "mapp " + d + "/nan.mha", 2, "unknown command 'mapp' (did you mean 'map'?)"},
+      {"mistyped subcommand asking for help", "mpa --help", 2, "unknown command 'mpa'"},
+      {"header NDims = -1 (hung ITK's reader)", "info " + d + "/ndims.mha", 1, "ndims.mha: header NDims = '-1': expected an integer from 2 to 4"},
+      {"header NDims = 99999 into map", "map " + d + "/ndims_huge.mha -o " + d + "/out.mha", 1, "header NDims = '99999'"},
   };
   for (const auto& c : cases) {
     INFO(c.name << ": stenomap " << c.args);
