@@ -32,22 +32,33 @@ int main(int argc, char** argv) {
   std::stable_sort(table.begin(), table.end(), [](auto& a, auto& b) { return a.order < b.order; });
   for (const auto& entry : table) commands.push_back(entry.factory(app));
 
-  // The first word that is not a global option names the command: an unknown one is
-  // said as such, with the nearest command, not as a missing subcommand.
-  std::vector<std::string> names;
-  for (const auto& c : commands) names.push_back(c.app->get_name());
+  // Each word that is not an option names a command (and a command group its
+  // subcommand): an unknown one is said as such, with the nearest name, not as a
+  // missing subcommand.
+  const CLI::App* level = &app;
   for (int i = 1; i < argc; ++i) {
     const std::string word = argv[i];
-    if (word == "--threads") {
+    if (level == &app && word == "--threads") {
       ++i;
       continue;
     }
     if (!word.empty() && word[0] == '-') continue;
-    if (std::find(names.begin(), names.end(), word) != names.end()) break;
-    const std::string hint = closest_name(word, names);
-    fmt::print(stderr, "stenomap: error: command line: unknown command '{}'{}; `stenomap --help` lists them\n", word,
-               hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint));
-    return 2;
+    const auto subs = level->get_subcommands({});
+    if (subs.empty()) break;  // a command's own arguments
+    const CLI::App* next = nullptr;
+    std::vector<std::string> names;
+    for (const CLI::App* sub : subs) {
+      names.push_back(sub->get_name());
+      if (sub->get_name() == word) next = sub;
+    }
+    if (!next) {
+      const std::string hint = closest_name(word, names);
+      const std::string group = level == &app ? "" : level->get_name() + " ";
+      fmt::print(stderr, "stenomap: error: command line: unknown {}command '{}'{}; `stenomap {}--help` lists them\n", group,
+                 word, hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint), group);
+      return 2;
+    }
+    level = next;
   }
 
   try {

@@ -75,6 +75,7 @@ TEST_CASE("every bad input gives one clear error line, a non-zero exit and no ou
       {"unknown subcommand", "frobnicate", 2, "unknown command 'frobnicate'"},
       {"mistyped subcommand", "mapp " + d + "/nan.mha", 2, "unknown command 'mapp' (did you mean 'map'?)"},
       {"mistyped subcommand asking for help", "mpa --help", 2, "unknown command 'mpa'"},
+      {"mistyped subcommand of a command group", "bench lesons", 2, "lesons"},
       {"header NDims = -1 (hung ITK's reader)", "info " + d + "/ndims.mha", 1, "ndims.mha: header NDims = '-1': expected an integer from 2 to 4"},
       {"header NDims = 99999 into map", "map " + d + "/ndims_huge.mha -o " + d + "/out.mha", 1, "header NDims = '99999'"},
   };
