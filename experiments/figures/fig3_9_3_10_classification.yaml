@@ -9,8 +9,9 @@
 # stenosis panels classify at its T_constrict, 0.45 (`--measure stenosis_map` and
 # t_constrict 0.3 show the seed's map).
 title: "Figures 3.9/3.10-like: conventional vs stenosis-based classification (coronary tree)"
-# Seen from above (elevation 89): the tree between the aortic root (bottom) and the
-# ventricle (top).
+# Seen from the front, left and above (azimuth -20, elevation 40): the view in which all
+# three significant stenoses of the tree show beside the aorta
+# (tests/framework/render/test_figure.cpp checks that each has the constriction colour).
 panel_size: [360, 360]
 backend: gl
 panels:
@@ -18,18 +19,18 @@ panels:
     volume: coronary_tree.mha
     tf: ../tf/ccta_coronary.json
     strategy: tf1d
-    camera: [0, 89, 1.6]
+    camera: [-20, 40, 1.2]
   - caption: "(b) stenosis-based, delta = 1.0"
     volume: coronary_tree.mha
     map: coronary_tree.map.mha
     tf: ../tf/ccta_coronary.json
     strategy: stenosis
     set: {delta: 1.0, t_constrict: 0.45}
-    camera: [0, 89, 1.6]
+    camera: [-20, 40, 1.2]
   - caption: "(c) stenosis-based, delta = 0.4"
     volume: coronary_tree.mha
     map: coronary_tree.map.mha
     tf: ../tf/ccta_coronary.json
     strategy: stenosis
     set: {delta: 0.4, t_constrict: 0.45}
-    camera: [0, 89, 1.6]
+    camera: [-20, 40, 1.2]

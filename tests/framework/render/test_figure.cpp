@@ -1,7 +1,10 @@
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
+
 #include <filesystem>
 
 #include "framework/io/image_io.h"
+#include "framework/render/camera.h"
 #include "framework/render/figure.h"
 #include "framework/render/paraview_preset.h"
 #include "framework/util/error.h"
@@ -153,4 +156,79 @@ TEST_CASE("the shipped three-stenosis figures render end to end from stenomap ph
   // colour (the seed's map showed none there).
   CHECK(test::constriction_coloured_pixels(delta_1) > 50);
   CHECK(test::constriction_coloured_pixels(crop(fig, 8, 40, 320, 320)) == 0);  // (a) conventional: no blue
+}
+
+namespace {
+
+// The pixels that the truth voxels of `label` project to (orthographic view, voxel
+// centres at (i + 1/2) s in the volume frame), grown by `grow` pixels.
+std::vector<uint8_t> footprint(const Volume<uint8_t>& truth, uint8_t label, const Camera& cam, int w, int h, int grow) {
+  const RayFrame f = ray_frame(cam, truth.geometry(), w, h);
+  std::vector<uint8_t> mask(static_cast<size_t>(w) * h, 0);
+  const auto& g = truth.geometry();
+  for (int64_t z = 0; z < g.size[2]; ++z)
+    for (int64_t y = 0; y < g.size[1]; ++y)
+      for (int64_t x = 0; x < g.size[0]; ++x) {
+        if (truth(x, y, z) != label) continue;
+        const float q[3] = {float((x + 0.5) * g.spacing[0]) - f.eye[0], float((y + 0.5) * g.spacing[1]) - f.eye[1],
+                            float((z + 0.5) * g.spacing[2]) - f.eye[2]};
+        const float u = (q[0] * f.right[0] + q[1] * f.right[1] + q[2] * f.right[2]) / f.half_height;
+        const float v = (q[0] * f.up[0] + q[1] * f.up[1] + q[2] * f.up[2]) / f.half_height;
+        const int px = int(std::lround((u / f.aspect + 1) / 2 * w - 0.5)), py = int(std::lround((1 - v) / 2 * h - 0.5));
+        for (int dy = -grow; dy <= grow; ++dy)
+          for (int dx = -grow; dx <= grow; ++dx)
+            if (px + dx >= 0 && py + dy >= 0 && px + dx < w && py + dy < h) mask[size_t(py + dy) * w + px + dx] = 1;
+      }
+  return mask;
+}
+
+bool constriction_coloured(const uint8_t* p) { return p[2] > 40 && p[2] > 2 * std::max(p[0], p[1]); }
+
+}  // namespace
+
+// Issue 14 item 5: the shipped Figures 3.9/3.10-like panels on coronary_tree show
+// every significant lesion in the constriction colour, and little else.
+TEST_CASE("Figures 3.9/3.10 on coronary_tree: the constriction colour lies on the lesions, each lesion has some",
+          "[figure]") {
+  test::TempDir dir;
+  const std::string data = dir / "data";
+  REQUIRE(test::run_cli("--quiet phantom coronary_tree -o '" + data + "'").exit_code == 0);
+  REQUIRE(test::run_cli("--quiet map '" + data + "/coronary_tree.mha' -o '" + data + "/coronary_tree.map.mha' --u8")
+              .exit_code == 0);
+  const auto r = test::run_cli("figure " STENOMAP_SOURCE_DIR "/experiments/figures/fig3_9_3_10_classification.yaml --backend cpu --data '" +
+                               data + "' -o '" + (dir / "fig") + "'");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const Image fig = read_png(dir / "fig/fig3_9_3_10_classification.png");
+  const int size = 360;
+  REQUIRE(fig.width == 8 + 3 * (size + 8));
+  const auto truth = read_volume<uint8_t>(data + "/coronary_tree.truth.mha");
+  uint8_t labels = 0;  // significant stenoses are labelled 1..n
+  for (size_t i = 0; i < truth.voxels(); ++i) labels = std::max(labels, truth[i]);
+  REQUIRE(labels == 3);
+  const Camera cam = Camera::parse("-20,40,1.2", "camera");  // the figure's camera
+  std::vector<std::vector<uint8_t>> feet;
+  for (uint8_t l = 1; l <= labels; ++l) feet.push_back(footprint(truth, l, cam, size, size, 2));
+  CHECK(test::constriction_coloured_pixels(crop(fig, 8, 40, size, size)) == 0);  // (a) conventional
+  for (int panel : {1, 2}) {
+    CAPTURE(panel);
+    const Image p = crop(fig, 8 + panel * (size + 8), 40, size, size);
+    size_t blue = 0, on = 0;
+    std::vector<size_t> per(labels, 0);
+    for (size_t i = 0; i < size_t(size) * size; ++i) {
+      if (!constriction_coloured(p.rgb.data() + 3 * i)) continue;
+      ++blue;
+      bool any = false;
+      for (uint8_t l = 0; l < labels; ++l)
+        if (feet[l][i]) any = true, ++per[l];
+      on += any;
+    }
+    INFO("constriction-coloured " << blue << ", on the lesions' footprint " << on);
+    REQUIRE(blue > 0);
+    CHECK(double(on) / blue >= 0.8);
+    for (uint8_t l = 0; l < labels; ++l) {
+      INFO("lesion label " << int(l + 1));
+      CHECK(per[l] >= 10);
+    }
+  }
 }
