@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
+#include "framework/render/camera.h"
 #include "framework/util/error.h"
 
 namespace stenomap::render {
@@ -128,6 +131,53 @@ Image render_mpr(const Volume<float>& volume, const MprOptions& o) {
   for (const auto& p : planes) {
     draw_slice(out, x0, volume, o, at, p, pixel_mm);
     x0 += panel_pixels(g, p.column_axis, pixel_mm) + o.gap;
+  }
+  return out;
+}
+
+std::array<char, 4> orientation_letters(const Geometry& g, MprPlane plane) {
+  const std::array<double, 9> d = orthonormal_direction(g);
+  // The letter a patient-frame direction points to (LPS): +x L, +y P, +z S.
+  auto letter = [&](int axis, double sign) {
+    int k = 0;
+    for (int c = 1; c < 3; ++c)
+      if (std::abs(d[3 * c + axis]) > std::abs(d[3 * k + axis])) k = c;
+    const bool positive = d[3 * k + axis] * sign > 0;
+    return "LPS"[k] * positive + "RAI"[k] * !positive;
+  };
+  const SlicePlane& p = planes[int(plane)];
+  const char right = static_cast<char>(letter(p.column_axis, +1)), left = static_cast<char>(letter(p.column_axis, -1));
+  // Rows up: the top row shows the far end of the row axis; rows down: its start.
+  const char top = static_cast<char>(letter(p.row_axis, p.rows_up ? +1 : -1));
+  const char bottom = static_cast<char>(letter(p.row_axis, p.rows_up ? -1 : +1));
+  return {left, right, top, bottom};
+}
+
+Image render_mpr_panes(const Volume<float>& volume, const MprOptions& o, int height) {
+  if (height < 16) throw usage_error("--height", "expected a pane height of at least 16 pixels");
+  const Geometry& g = volume.geometry();
+  std::vector<Image> panes;
+  int width = 0;
+  for (int k = 0; k < 3; ++k) {
+    const SlicePlane& p = planes[k];
+    MprOptions po = o;
+    po.pixel_mm = g.size[p.row_axis] * g.spacing[p.row_axis] / height;
+    panes.push_back(render_mpr_plane(volume, po, MprPlane(k)));
+    width += panes.back().width + (k ? o.gap : 0);
+  }
+  Image out(width, height);
+  int x = 0;
+  for (int k = 0; k < 3; ++k) {
+    Image& pane = panes[k];
+    const auto l = orientation_letters(g, MprPlane(k));
+    const Rgb yellow{1, 0.85f, 0.2f};
+    const int w = pane.width, h = pane.height;
+    draw_text(pane, std::string(1, l[0]), 3, h / 2 + 5, yellow);
+    draw_text(pane, std::string(1, l[1]), w - 12, h / 2 + 5, yellow);
+    draw_text(pane, std::string(1, l[2]), w / 2 - 4, 14, yellow);
+    draw_text(pane, std::string(1, l[3]), w / 2 - 4, h - 4, yellow);
+    blit(out, pane, x, 0);
+    x += w + o.gap;
   }
   return out;
 }

@@ -50,6 +50,16 @@ Image render_mpr_plane(const Volume<float>& volume, const MprOptions& options, M
 // The overlay colour of a degree S_map in [0,1]: dark green at 0 to bright green at 1.
 Rgb degree_color(float s_map);
 
+// The reading layout: the three planes side by side, each scaled to `height` pixels (its
+// own pixel size: its row extent / height, so each keeps the aspect its spacing gives and
+// no pane leaves black space), with orientation letters at its edges.
+Image render_mpr_panes(const Volume<float>& volume, const MprOptions& options, int height);
+
+// The patient-frame letters (LPS: L/R, P/A, S/I) at a plane's left, right, top and
+// bottom edges, from the image's direction matrix (the dominant component of each
+// index axis).
+std::array<char, 4> orientation_letters(const Geometry& g, MprPlane plane);
+
 // The pixel size at which the MPR views are `height` pixels high.
 double mpr_pixel_for_height(const Geometry& g, int height);
 

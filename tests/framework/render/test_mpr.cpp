@@ -115,3 +115,31 @@ TEST_CASE("an MPR position outside the volume is refused naming --at") {
   CHECK_THROWS_WITH(parse_integers("1,2.5,2", 3, "--at"), Catch::Contains("voxel indices"));
   CHECK(parse_integers("1,-2,3", 3, "--at") == std::vector<int64_t>{1, -2, 3});
 }
+
+TEST_CASE("the reading layout scales each plane to one height, fills it and letters its edges", "[mpr]") {
+  // The shape of a real abdominal crop that left 67 % of the one-scale montage black.
+  Geometry g;
+  g.size = {157, 393, 34};
+  g.spacing = {0.8, 0.8, 2.5};
+  Volume<float> v(g, 300.f);
+  MprOptions o;
+  const Image img = render_mpr_panes(v, o, 200);
+  REQUIRE(img.height == 200);
+  // Widths from the aspect of each plane: axial 157*0.8 by 393*0.8, coronal 157*0.8 by
+  // 34*2.5, sagittal 393*0.8 by 34*2.5 mm.
+  const int axial = int(std::lround(200 * 157 * 0.8 / (393 * 0.8))), coronal = int(std::lround(200 * 157 * 0.8 / (34 * 2.5))),
+            sagittal = int(std::lround(200 * 393 * 0.8 / (34 * 2.5)));
+  CHECK(std::abs(img.width - (axial + coronal + sagittal + 2 * o.gap)) <= 3);
+  size_t black = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) black += img.pixel(x, y)[0] == 0 && img.pixel(x, y)[1] == 0;
+  CHECK(double(black) / (img.width * img.height) <= double(2 * o.gap) / img.width + 0.01);  // only the gaps
+  using L = std::array<char, 4>;  // left, right, top, bottom
+  CHECK(orientation_letters(g, MprPlane::Axial) == L{'R', 'L', 'A', 'P'});
+  CHECK(orientation_letters(g, MprPlane::Coronal) == L{'R', 'L', 'S', 'I'});
+  CHECK(orientation_letters(g, MprPlane::Sagittal) == L{'A', 'P', 'S', 'I'});
+  Geometry flipped = g;  // x runs to the patient's right, y to anterior (as some scanners store it)
+  flipped.direction = {-1, 0, 0, 0, -1, 0, 0, 0, 1};
+  CHECK(orientation_letters(flipped, MprPlane::Axial) == L{'L', 'R', 'P', 'A'});
+  CHECK(orientation_letters(flipped, MprPlane::Sagittal) == L{'P', 'A', 'S', 'I'});
+}

@@ -71,7 +71,14 @@ TEST_CASE("stenomap mpr writes three slices and names a bad --roi") {
   auto r = test::run_cli("mpr " + d.q("ct.mha") + " --map " + d.q("map.mha") + " --at 16,16,16 --roi 4,12,10,12,20,22 -o " + d.q("mpr.png"));
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
-  CHECK(read_png(d.dir / "mpr.png").width == 3 * 32 + 8);
+  // The reading layout: three cubic panes of the default 400-pixel height.
+  const auto png = read_png(d.dir / "mpr.png");
+  CHECK(png.height == 400);
+  CHECK(png.width == 3 * 400 + 8);
+  // --pixel keeps one physical scale for all three.
+  r = test::run_cli("mpr " + d.q("ct.mha") + " --pixel 0.5 -o " + d.q("mpr1.png"));  // the spacing
+  REQUIRE(r.exit_code == 0);
+  CHECK(read_png(d.dir / "mpr1.png").width == 3 * 32 + 8);
   r = test::run_cli("mpr " + d.q("ct.mha") + " --roi 1,2,3 -o " + d.q("x.png"));
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.output, Catch::Contains("--roi"));
