@@ -5,9 +5,12 @@
 // summary.json). Throws stenomap runtime errors naming a missing or malformed input,
 // before anything is written.
 #include <string>
+#include <vector>
 
 namespace stenomap {
 
-void write_report(const std::string& dir);
+// `compare`: other sweep folders whose FROC curves are drawn on this report's FROC plot
+// (e.g. the seed's map and the lumen-profile detector over the same suite).
+void write_report(const std::string& dir, const std::vector<std::string>& compare = {});
 
 }  // namespace stenomap

@@ -22,6 +22,7 @@ struct SweepFolder {
   std::vector<SweptParameter> swept;     // config.sweep.axes
   std::vector<std::string> figures;      // figures/*.png, relative to dir, sorted by name
   nlohmann::json froc;                   // froc.json, null when absent
+  std::vector<SweepFolder> compared;     // other sweeps whose FROC curves join this one's
 };
 
 // Runtime errors name the missing folder or file, or the file and key that is malformed.

@@ -1,5 +1,7 @@
 #include "reports/sweep_plots.h"
 
+#include <filesystem>
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -90,6 +92,16 @@ LinePlot parameter_plot(const SweepFolder& f, const SweptParameter& p, const std
 std::optional<LinePlot> froc_plot(const SweepFolder& f) {
   std::vector<FrocCurve> curves = froc_curves_from_rows(f);
   if (!f.froc.is_null()) curves.push_back(froc_curve_from_json(f.froc, f.dir + "/froc.json"));
+  // Compared sweeps (stenomap report --compare): each curve named by its experiment.
+  if (!f.compared.empty()) {
+    auto name = [](const SweepFolder& s) { return s.config.value("name", std::filesystem::path(s.dir).filename().string()); };
+    for (auto& c : curves) c.label = c.label == "sweep" ? name(f) : name(f) + ": " + c.label;
+    for (const SweepFolder& other : f.compared)
+      for (FrocCurve c : froc_curves_from_rows(other)) {
+        c.label = c.label == "sweep" ? name(other) : name(other) + ": " + c.label;
+        curves.push_back(std::move(c));
+      }
+  }
   if (curves.empty()) return std::nullopt;
   LinePlot plot{"FROC", "false positives per dataset", "sensitivity", {}, {}, std::pair{0.0, 1.0}, true};
   for (size_t c = 0; c < curves.size(); ++c) {

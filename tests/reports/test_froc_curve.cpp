@@ -1,6 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
 #include "reports/froc_curve.h"
+#include "reports/sweep_plots.h"
 #include "tests/reports/sweep_fixture.h"
 
 using namespace stenomap;
@@ -42,4 +45,36 @@ TEST_CASE("a froc.json curve keeps the points whose sensitivity is defined") {
   CHECK(c.points[1].sensitivity == 0.5);
   CHECK_THROWS_WITH(froc_curve_from_json(nlohmann::json::parse(R"({"points": [{"threshold": "x"}]})"), "f.json"),
                     Catch::Contains("f.json") && Catch::Contains("points[0]"));
+}
+
+TEST_CASE("stenomap report --compare draws the other sweep's FROC curves on the same plot, named by experiment",
+          "[report]") {
+  TempDir a, b;
+  write_sweep_folder(a.path.string(), true);
+  write_sweep_folder(b.path.string(), true);
+  // The second sweep is another experiment (another detector).
+  auto summary = nlohmann::json::parse(read_file(b / "summary.json"));
+  summary["provenance"]["config"]["name"] = "other_detector";
+  write_file(b / "summary.json", summary.dump());
+  SweepFolder folder = read_sweep_folder(a.path.string());
+  folder.compared.push_back(read_sweep_folder(b.path.string()));
+  const auto plot = froc_plot(folder);
+  REQUIRE(plot);
+  REQUIRE(plot->series.size() == 2 * kNoise.size());
+  CHECK(plot->series[1].label == "table_test: T_noise=0.0035");
+  CHECK(plot->series[kNoise.size() + 1].label == "other_detector: T_noise=0.0035");
+  // Through the binary: the plot file holds both experiments' series.
+  const auto r = run_cli("report " + a.path.string() + " --compare " + b.path.string());
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const std::string svg = read_file(a / "plots/froc.svg");
+  CHECK(svg.find(R"(data-series="table_test: T_noise=0.0035")") != std::string::npos);
+  CHECK(svg.find(R"(data-series="other_detector: T_noise=0.0035")") != std::string::npos);
+  // A missing compared folder is one error naming it, and no report is written.
+  TempDir c;
+  write_sweep_folder(c.path.string(), true);
+  const auto bad = run_cli("report " + c.path.string() + " --compare " + (c / "nope"));
+  CHECK(bad.exit_code == 1);
+  CHECK(bad.output.find("nope") != std::string::npos);
+  CHECK(!std::filesystem::exists(c / "report.html"));
 }
