@@ -191,6 +191,33 @@ Volume<T> read_volume(const std::string& path) {
   }
 }
 
+// ITK's writers report a short write (a full disk, a file size limit) only on stderr
+// ("NWAD: wrote only ...") and return. An uncompressed file must hold at least the voxel
+// data; a compressed one is read back and compared.
+template <class T>
+void check_written(const Volume<T>& v, const std::string& tmp, const std::string& path, bool compressed) {
+  const uintmax_t data = v.voxels() * sizeof(T);
+  std::error_code ec;
+  const uintmax_t size = fs::file_size(tmp, ec);
+  if (ec || size < (compressed ? 1 : data))
+    throw runtime_error(path, fmt::format("write incomplete: {} of at least {} bytes reached the disk (disk full or a "
+                                          "file size limit?); nothing was written",
+                                          ec ? 0 : size, compressed ? 1 : data));
+  if (!compressed) return;
+  try {
+    auto reader = itk::ImageFileReader<ItkImage<T>>::New();
+    reader->SetFileName(tmp);
+    reader->Update();
+    const auto* back = reader->GetOutput();
+    if (back->GetBufferedRegion().GetNumberOfPixels() == v.voxels() &&
+        std::equal(v.begin(), v.end(), back->GetBufferPointer()))
+      return;
+  } catch (const itk::ExceptionObject&) {
+  }
+  throw runtime_error(path, "write incomplete: the compressed file does not read back as written (disk full or a file "
+                            "size limit?); nothing was written");
+}
+
 template <class T>
 void write_volume(const Volume<T>& v, const std::string& path, const WriteOptions& opt) {
   register_factories();
@@ -208,6 +235,7 @@ void write_volume(const Volume<T>& v, const std::string& path, const WriteOption
     } catch (const itk::ExceptionObject& e) {
       throw runtime_error(path, "cannot write image: " + itk_reason(e));
     }
+    check_written(v, tmp, path, ext == ".nii.gz" || (opt.compress && ext != ".nii"));
   });
 }
 

@@ -120,3 +120,34 @@ TEST_CASE("every subcommand's help lists its options and an example", "[cli]") {
     CHECK(r.output.find("Example:") != std::string::npos);
   }
 }
+
+TEST_CASE("a write cut short (disk full, a file size limit) is an error and leaves no file behind", "[cli][errors]") {
+  test::TempDir t;
+  REQUIRE(test::run_cli("--quiet phantom three_stenoses -o " + t.path.string()).exit_code == 0);
+  // A 100 KB file size limit, with SIGXFSZ ignored so that write() fails with EFBIG as on
+  // a full disk: ITK's NIfTI writer only prints "NWAD: wrote only ..." and returns.
+  // Uncompressed, none of these fit (748 KB of floats); compressed they may, and then read.
+  for (const std::string out : {"x.nii", "x.nii.gz", "x.mha", "x.nrrd"}) {
+    for (const std::string flags : {"", " --no-compress"}) {
+      INFO(out << flags);
+      const auto c = test::run_command("ulimit -f 100; trap '' XFSZ; " + std::string(STENOMAP_BIN) + " convert " +
+                                       (t / "three_stenoses.mha") + " " + (t / out) + flags);
+      INFO(c.output);
+      const bool compressed = out == "x.nii.gz" || (flags.empty() && out != "x.nii");
+      // ITK's NRRD writer throws ("cannot write image"); the others return silently.
+      const bool said = c.output.find(out + ": write incomplete") != std::string::npos ||
+                        c.output.find(out + ": cannot write image") != std::string::npos;
+      if (!compressed) {
+        CHECK(c.exit_code == 1);
+        CHECK(said);
+      }
+      if (c.exit_code != 0) {
+        CHECK(said);
+        CHECK_FALSE(std::filesystem::exists(t / out));
+      } else {
+        CHECK(test::run_cli("info " + (t / out)).exit_code == 0);  // it fitted: it reads
+      }
+      std::filesystem::remove(t / out);
+    }
+  }
+}
