@@ -12,8 +12,7 @@ function(stenomap_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     STENOMAP_BIN="$<TARGET_FILE:stenomap>"
-    STENOMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    STENOMAP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    STENOMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(${name} stenomap)
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
 endfunction()

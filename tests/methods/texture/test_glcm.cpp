@@ -30,9 +30,9 @@ std::vector<uint32_t> symmetric(const GlcmCounts& c, int d) {
   return s;
 }
 
-std::string ibsi(const std::string& file) { return std::string(STENOMAP_SHARED_DIR) + "/data/ibsi_phantom/" + file; }
+std::string ibsi(const std::string& file) { return std::string(STENOMAP_SOURCE_DIR) + "/tests/data/ibsi_phantom/" + file; }
 
-// The IBSI reference values of ../shared/data/ibsi_phantom/README.md (3D, 13 directions).
+// The IBSI reference values of tests/data/ibsi_phantom/README.md (3D, 13 directions).
 const std::map<std::string, std::map<std::string, double>> kIbsiReference{
     {"averaged",
      {{"energy", 0.303}, {"contrast", 5.32}, {"correlation", 0.157}, {"homogeneity", 0.677}, {"idm", 0.618},

@@ -7,7 +7,7 @@
 using namespace stenomap;
 
 namespace {
-std::string ibsi(const std::string& file) { return std::string(STENOMAP_SHARED_DIR) + "/data/ibsi_phantom/" + file; }
+std::string ibsi(const std::string& file) { return std::string(STENOMAP_SOURCE_DIR) + "/tests/data/ibsi_phantom/" + file; }
 }  // namespace
 
 TEST_CASE("stenomap texture writes the IBSI phantom's features under their keys within 1 % of IBSI", "[cli][peer]") {
