@@ -2,6 +2,8 @@
 #include "framework/io/image_io.h"
 
 #include <fmt/format.h>
+
+#include <cstring>
 #include <itkCastImageFilter.h>
 #include <itkGDCMImageIO.h>
 #include <itkGDCMSeriesFileNames.h>
@@ -209,8 +211,9 @@ void check_written(const Volume<T>& v, const std::string& tmp, const std::string
     reader->SetFileName(tmp);
     reader->Update();
     const auto* back = reader->GetOutput();
+    // Bitwise: NaN voxels must compare equal to themselves.
     if (back->GetBufferedRegion().GetNumberOfPixels() == v.voxels() &&
-        std::equal(v.begin(), v.end(), back->GetBufferPointer()))
+        std::memcmp(&*v.begin(), back->GetBufferPointer(), v.voxels() * sizeof(T)) == 0)
       return;
   } catch (const itk::ExceptionObject&) {
   }
