@@ -19,6 +19,7 @@ namespace {
 
 struct RenderOptions {
   std::string volume, map, selection, tf, strategy = "tf1d", camera = "0,0,1", size = "512x512", backend = "gl", out;
+  bool camera_given = false;  // else: the anterior view, zoomed so that the volume fills the frame
   std::string background = "0,0,0", look_at, clip;
   std::optional<double> delta, t_constrict;
   std::vector<std::string> assignments;
@@ -46,6 +47,7 @@ int run_render(const RenderOptions& o) {
     auto p = parse_numbers(o.look_at, 3, "--look-at", "x,y,z in mm from the volume's first corner");
     view.camera.look_at = std::array<double, 3>{p[0], p[1], p[2]};
   }
+  const bool fill = !o.camera_given && !o.perspective;
   if (!o.clip.empty()) {
     auto c = parse_numbers(o.clip, 6, "--clip", "x0,y0,z0,x1,y1,z1 as fractions of the extent");
     view.clip = {{float(c[0]), float(c[1]), float(c[2])}, {float(c[3]), float(c[4]), float(c[5])}};
@@ -59,6 +61,7 @@ int run_render(const RenderOptions& o) {
   RenderScene scene;
   scene.tf = read_paraview_preset(o.tf);
   scene.intensity = read_intensity(o.volume);
+  if (fill) view.camera.zoom = fill_zoom(view.camera, scene.intensity.geometry(), view.width, view.height);
   ClassificationInputs inputs;
   if (!o.map.empty()) inputs.stenosis_map = read_unit_map(o.map, scene.intensity.geometry());
   if (!o.selection.empty()) inputs.selection = read_volume<uint8_t>(o.selection);
@@ -94,7 +97,10 @@ Command render_command(CLI::App& parent) {
   app->add_option("--delta", o->delta, "stenosis: modulation base delta in [0,1], eq. (3.14)");
   app->add_option("--t-constrict", o->t_constrict, "stenosis: threshold T_constrict in [0,1], eq. (3.12) (default: the map's .json sidecar, else the strategy's)");
   add_set_option(app, o->assignments);
-  app->add_option("--camera", o->camera, "Azimuth, elevation (degrees) and zoom")->type_name("AZ,EL,ZOOM")->capture_default_str();
+  auto* camera = app->add_option("--camera", o->camera,
+                                 "Azimuth, elevation (degrees) and zoom (1: the bounding sphere fits; default: an anterior "
+                                 "view with the volume filling the frame)")
+                     ->type_name("AZ,EL,ZOOM");
   app->add_flag("--perspective", o->perspective, "Perspective projection (default: orthographic)");
   app->add_option("--look-at", o->look_at, "Point the camera orbits, mm from the volume's first corner (default: its centre)")
       ->type_name("X,Y,Z");
@@ -105,7 +111,10 @@ Command render_command(CLI::App& parent) {
   app->add_flag("--no-shading", o->no_shading, "No Blinn-Phong shading");
   app->add_option("--backend", o->backend, "gl (headless OpenGL 4.5) or cpu (reference)")->capture_default_str();
   app->add_option("-o,--output", o->out, "Output PNG")->required();
-  return {app, [o] { return run_render(*o); }};
+  return {app, [o, camera] {
+            o->camera_given = camera->count() > 0;
+            return run_render(*o);
+          }};
 }
 
 STENOMAP_REGISTER_COMMAND(render, 50, render_command);

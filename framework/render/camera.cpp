@@ -91,4 +91,23 @@ void RayFrame::ray(float u, float v, Vec3& origin, Vec3& direction) const {
   }
 }
 
+double fill_zoom(const Camera& camera, const Geometry& g, int width, int height) {
+  Camera unit = camera;
+  unit.zoom = 1;
+  unit.perspective = false;
+  const RayFrame f = ray_frame(unit, g, width, height);
+  const Vec3 ext = volume_extent(g);
+  Vec3 centre{ext[0] / 2, ext[1] / 2, ext[2] / 2};
+  if (camera.look_at) centre = {float((*camera.look_at)[0]), float((*camera.look_at)[1]), float((*camera.look_at)[2])};
+  double half_u = 0, half_v = 0;
+  for (int corner = 0; corner < 8; ++corner) {
+    Vec3 q;
+    for (int a = 0; a < 3; ++a) q[a] = ((corner >> a) & 1 ? ext[a] : 0.0f) - centre[a];
+    half_u = std::max(half_u, double(std::abs(q[0] * f.right[0] + q[1] * f.right[1] + q[2] * f.right[2])));
+    half_v = std::max(half_v, double(std::abs(q[0] * f.up[0] + q[1] * f.up[1] + q[2] * f.up[2])));
+  }
+  const double needed = 1.02 * std::max(half_v, half_u / f.aspect);
+  return needed > 0 ? f.half_height / needed : 1.0;
+}
+
 }  // namespace stenomap::render

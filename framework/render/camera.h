@@ -49,4 +49,9 @@ Vec3 volume_extent(const Geometry& g);
 std::array<double, 9> orthonormal_direction(const Geometry& g);
 RayFrame ray_frame(const Camera& camera, const Geometry& g, int width, int height);
 
+// The zoom at which the volume box, projected in this camera's (orthographic) view,
+// fills a width x height image (its widest projected extent touches the frame, with a 2 %
+// margin); zoom 1 fits the box's bounding sphere, whatever the view.
+double fill_zoom(const Camera& camera, const Geometry& g, int width, int height);
+
 }  // namespace stenomap::render

@@ -90,3 +90,25 @@ TEST_CASE("the view is set in the patient frame: a flipped direction maps the vi
   g.direction = {1, 0.5, 0, 0, 1, 0, 0, 0, 1};  // not orthonormal: taken as the identity
   CHECK(ray_frame(Camera{}, g, 100, 100).forward[1] == Approx(1));
 }
+
+TEST_CASE("fill_zoom makes the projected volume box touch the frame in its widest direction", "[camera]") {
+  Geometry g;  // a flat crop: 125.6 x 314.4 x 85 mm
+  g.size = {157, 393, 34};
+  g.spacing = {0.8, 0.8, 2.5};
+  for (const char* view : {"0,0,1", "30,20,1", "0,89,1"}) {
+    CAPTURE(view);
+    Camera c = Camera::parse(view, "camera");
+    c.zoom = fill_zoom(c, g, 512, 384);
+    CHECK(c.zoom > 1);  // the bounding sphere is wider than any projection
+    const RayFrame f = ray_frame(c, g, 512, 384);
+    const Vec3 ext = volume_extent(g);
+    double u = 0, v = 0;
+    for (int corner = 0; corner < 8; ++corner) {
+      float q[3];
+      for (int a = 0; a < 3; ++a) q[a] = ((corner >> a) & 1 ? ext[a] : 0.0f) - ext[a] / 2;
+      u = std::max(u, double(std::abs(q[0] * f.right[0] + q[1] * f.right[1] + q[2] * f.right[2])) / (f.half_height * f.aspect));
+      v = std::max(v, double(std::abs(q[0] * f.up[0] + q[1] * f.up[1] + q[2] * f.up[2])) / f.half_height);
+    }
+    CHECK(std::max(u, v) == Approx(1 / 1.02).epsilon(1e-4));  // inside the frame, touching it with the margin
+  }
+}

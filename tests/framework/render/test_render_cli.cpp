@@ -111,3 +111,25 @@ TEST_CASE("the render commands' help ends with an example") {
     CHECK_THAT(r.output, Catch::Contains("Example:\n  stenomap " + cmd.substr(0, cmd.find(' '))));
   }
 }
+
+TEST_CASE("stenomap render's default camera is an anterior view with the volume filling the frame", "[camera]") {
+  test::TempDir dir;
+  Geometry g;  // the shape of a flat abdominal crop that covered 5 % of the image before
+  g.size = {157, 393, 34};
+  g.spacing = {0.8, 0.8, 2.5};
+  write_volume(Volume<float>(g, 400.f), dir / "flat.mha");
+  write_paraview_preset(test::lumen_tf(), dir / "tf.json");
+  auto coverage = [&](const std::string& extra) {
+    const auto r = test::run_cli("render " + (dir / "flat.mha") + " --tf " + (dir / "tf.json") + " --backend cpu --size 128x128 " +
+                                 extra + " -o " + (dir / "r.png"));
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    const Image img = read_png(dir / "r.png");
+    return double(test::non_background_pixels(img, {0, 0, 0})) / (img.width * img.height);
+  };
+  // Anterior: x (125.6 mm) across, z (85 mm) up: the width fills the frame.
+  const double filled = coverage("");
+  CHECK(filled > 0.6);
+  CHECK(filled < 0.75);
+  CHECK(coverage("--camera 0,0,1") < 0.15);  // zoom 1: the bounding sphere fits
+}
