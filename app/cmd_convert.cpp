@@ -38,14 +38,19 @@ Command convert_command(CLI::App& parent) {
   auto in = std::make_shared<std::string>(), out = std::make_shared<std::string>();
   auto type = std::make_shared<std::string>("float");
   auto no_compress = std::make_shared<bool>(false);
+  auto offset = std::make_shared<double>(0.0);
   app->add_option("input", *in, "Input image or DICOM folder")->required();
   app->add_option("output", *out, std::string("Output image: ") + writable_formats())->required();
   app->add_option("--type", *type, "Pixel type of the output (values are rounded; out-of-range is an error)")
       ->check(CLI::IsMember({"float", "int16", "uint8", "uint16"}))
       ->capture_default_str();
   app->add_flag("--no-compress", *no_compress, "Write uncompressed (.mha and .nrrd)");
+  app->add_option("--intensity-offset", *offset,
+                  "Add this to every voxel first (e.g. -1024: unsigned CT without its rescale intercept, to HU)");
   return {app, [=] {
             Volume<float> v = read_volume<float>(*in);
+            if (*offset != 0)
+              for (float& x : v) x += static_cast<float>(*offset);
             WriteOptions opt{!*no_compress};
             if (*type == "float") write_volume(v, *out, opt);
             else if (*type == "int16") write_volume(cast_checked<int16_t>(v, *in), *out, opt);

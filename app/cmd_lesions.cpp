@@ -7,6 +7,7 @@
 #include "app/command.h"
 #include "framework/io/image_io.h"
 #include "framework/registry/registry.h"
+#include "framework/volume/hu_check.h"
 #include "framework/util/atomic_file.h"
 #include "framework/util/error.h"
 #include "framework/util/progress.h"

@@ -7,6 +7,7 @@
 #include "framework/config/experiment.h"
 #include "framework/io/image_io.h"
 #include "framework/registry/registry.h"
+#include "framework/volume/hu_check.h"
 #include "framework/util/conventions.h"
 #include "framework/util/error.h"
 #include "framework/util/progress.h"
@@ -53,6 +54,7 @@ Command map_command(CLI::App& parent) {
             const double t_constrict = params.has("T_constrict") ? params.get_float("T_constrict") : kDefaultTConstrict;
             Volume<float> image = read_volume<float>(o->in);
             require_finite(image, o->in);
+            if (const std::string w = hu_warning(image); !w.empty()) fmt::print(stderr, "stenomap: warning: {}: {}\n", o->in, w);
             auto t0 = std::chrono::steady_clock::now();
             Progress progress("stenosis map", 1);
             MeasureContext ctx;

@@ -1,5 +1,7 @@
 #include "app/sweep_backend.h"
 
+#include <fmt/format.h>
+
 #include <fnmatch.h>
 
 #include <filesystem>
@@ -8,6 +10,7 @@
 #include "eval/segment_grades.h"
 #include "framework/io/image_io.h"
 #include "framework/registry/registry.h"
+#include "framework/volume/hu_check.h"
 #include "framework/util/atomic_file.h"
 #include "framework/util/error.h"
 #include "framework/util/results.h"
@@ -69,6 +72,8 @@ std::vector<DatasetSource> list_datasets(const DatasetSpec& spec, int64_t seed) 
                      d.name = name;
                      d.image = read_volume<float>(image);
                      require_finite(d.image, image);
+                     if (const std::string w = hu_warning(d.image); !w.empty())
+                       fmt::print(stderr, "stenomap: warning: {}: {}\n", image, w);
                      if (!spec.truth.empty()) d.truth = read_volume<uint8_t>(expand(spec.truth, image));
                      if (!spec.segments.empty()) d.segments = read_volume<uint16_t>(expand(spec.segments, image));
                      if (!spec.grades.empty()) d.grades = read_json(expand(spec.grades, image));

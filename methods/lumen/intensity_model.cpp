@@ -73,16 +73,5 @@ IntensityModel estimate_intensity_model(const Volume<float>& ct, const Intensity
   return m;
 }
 
-std::string hu_warning(const Volume<float>& ct) {
-  float lo = std::numeric_limits<float>::infinity();
-  for (float v : ct)
-    if (std::isfinite(v)) lo = std::min(lo, v);
-  if (!(lo < -50.f))
-    return fmt::format(
-        "the volume does not look like CT in HU (minimum {:g}, no fat or air below -50): apply the rescale "
-        "intercept (e.g. `stenomap convert` of the DICOM series, or subtract 1024 from unsigned data)",
-        lo);
-  return "";
-}
 
 }  // namespace stenomap

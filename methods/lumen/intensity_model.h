@@ -33,8 +33,4 @@ inline double calcium_threshold(double tissue_hu, double lumen_hu, double factor
   return lumen_hu + factor * (lumen_hu - tissue_hu);
 }
 
-// One line when the volume does not look like CT in HU (no voxel below -50: no fat,
-// no air), naming the fix; empty otherwise.
-std::string hu_warning(const Volume<float>& ct);
-
 }  // namespace stenomap

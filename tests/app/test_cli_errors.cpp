@@ -151,3 +151,35 @@ TEST_CASE("a write cut short (disk full, a file size limit) is an error and leav
     }
   }
 }
+
+TEST_CASE("map and sweep warn in one line on a volume that is not in HU; convert --intensity-offset fixes it",
+          "[cli][errors]") {
+  test::TempDir t;
+  REQUIRE(test::run_cli("--quiet phantom three_stenoses -o " + t.path.string() + " --set length_mm=20 --set background_hu=-100")
+              .exit_code == 0);
+  // Unsigned storage without the rescale intercept: every value 1024 higher.
+  REQUIRE(test::run_cli("--quiet convert " + (t / "three_stenoses.mha") + " " + (t / "raw.mha") + " --intensity-offset 1024")
+              .exit_code == 0);
+  const auto map = test::run_cli("--quiet map " + (t / "raw.mha") + " -o " + (t / "m.mha"));
+  INFO(map.output);
+  CHECK(map.exit_code == 0);
+  CHECK(map.output.find("stenomap: warning: " + (t / "raw.mha") + ": the volume does not look like CT in HU") !=
+        std::string::npos);
+  CHECK(map.output.find("--intensity-offset -1024") != std::string::npos);
+  CHECK(std::count(map.output.begin(), map.output.end(), '\n') == 2);  // the warning and the "wrote" line
+  test::write_file(t / "sweep.yaml", "name: nonhu\ndatasets: [{image: '" + (t / "raw.mha") +
+                                         "'}]\npipeline: {measure: lumen_profile}\nscoring: {scorer: regions}\n");
+  const auto sweep = test::run_cli("--quiet sweep " + (t / "sweep.yaml") + " -o " + (t / "sw"));
+  INFO(sweep.output);
+  CHECK(sweep.output.find("raw.mha: the volume does not look like CT in HU") != std::string::npos);
+  // Back to HU: the same voxels as the phantom, and no warning.
+  REQUIRE(test::run_cli("--quiet convert " + (t / "raw.mha") + " " + (t / "hu.mha") + " --intensity-offset -1024")
+              .exit_code == 0);
+  const auto a = read_volume<float>(t / "three_stenoses.mha"), b = read_volume<float>(t / "hu.mha");
+  REQUIRE(a.voxels() == b.voxels());
+  double worst = 0;
+  for (size_t i = 0; i < a.voxels(); ++i) worst = std::max(worst, double(std::abs(a[i] - b[i])));
+  CHECK(worst < 1e-3);
+  const auto ok = test::run_cli("--quiet map " + (t / "hu.mha") + " -o " + (t / "m2.mha"));
+  CHECK(ok.output.find("warning") == std::string::npos);
+}

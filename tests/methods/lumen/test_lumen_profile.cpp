@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "framework/registry/registry.h"
+#include "framework/volume/hu_check.h"
 #include "framework/render/cpr.h"
 #include "methods/lumen/intensity_model.h"
 #include "methods/lumen/lesion_files.h"
