@@ -3,7 +3,7 @@ stenomap_layer(framework)
 configure_file(util/library_versions.h.in ${CMAKE_BINARY_DIR}/generated/framework/util/library_versions.h @ONLY)
 
 add_library(stenomap_util STATIC
-  util/atomic_file.cpp util/progress.cpp util/provenance.cpp util/results.cpp
+  util/atomic_file.cpp util/folder_lock.cpp util/progress.cpp util/provenance.cpp util/results.cpp
   ${CMAKE_BINARY_DIR}/generated/code_version.cpp)
 add_dependencies(stenomap_util stenomap_version_file)
 target_include_directories(stenomap_util PUBLIC ${CMAKE_BINARY_DIR}/generated)

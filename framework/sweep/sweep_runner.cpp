@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "framework/util/atomic_file.h"
+#include "framework/util/folder_lock.h"
 #include "framework/util/error.h"
 #include "framework/util/progress.h"
 #include "framework/util/provenance.h"
@@ -87,6 +88,7 @@ SweepSummary run_sweep(const Experiment& ex, const SweepBackend& backend, const 
   }
 
   ensure_directory(opt.out_dir);
+  const FolderLock lock(opt.out_dir);  // one sweep at a time writes this folder
   const std::string jsonl = (fs::path(opt.out_dir) / "results.jsonl").string();
   std::set<std::pair<size_t, size_t>> done;
   std::vector<nlohmann::json> rows;

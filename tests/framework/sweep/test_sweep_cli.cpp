@@ -1,6 +1,10 @@
 // The sweep end to end through the CLI on small built-in phantoms: Hessians computed
 // once per dataset for a threshold sweep, resume after a kill, shards merged.
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -150,4 +154,26 @@ TEST_CASE("a sweep reads image datasets one at a time, and a shard only those it
   auto plan = test::run_cli("sweep " + (t / "exp.yaml") + " -o " + (t / "p") + " --dry-run");
   CHECK(plan.exit_code == 0);
   CHECK_THAT(plan.output, Catch::Contains("img_a") && Catch::Contains("img_b"));
+}
+
+TEST_CASE("a second sweep into a folder that a live sweep holds is refused; a stale lock is taken over", "[sweep][cli]") {
+  test::TempDir dir;
+  test::write_file(dir / "exp.yaml", kExperiment);
+  std::filesystem::create_directories(dir / "out");
+  // A live holder: this test's own process.
+  test::write_file(dir / "out/.stenomap.lock", std::to_string(::getpid()) + "\n");
+  auto r = test::run_cli("--quiet sweep " + (dir / "exp.yaml") + " -o " + (dir / "out"));
+  INFO(r.output);
+  CHECK(r.exit_code == 1);
+  CHECK(r.output.find(fmt::format("another stenomap (pid {}) is writing this folder", ::getpid())) != std::string::npos);
+  CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+  CHECK_FALSE(std::filesystem::exists(dir / "out/results.jsonl"));
+  // A stale holder: a process that has ended.
+  const auto child = test::run_command("sh -c 'echo $$'");
+  test::write_file(dir / "out/.stenomap.lock", child.output);
+  r = test::run_cli("--quiet sweep " + (dir / "exp.yaml") + " -o " + (dir / "out"));
+  INFO(r.output);
+  CHECK(r.exit_code == 0);
+  CHECK(rows_of(dir / "out").size() == 12);
+  CHECK_FALSE(std::filesystem::exists(dir / "out/.stenomap.lock"));  // released at the end
 }
