@@ -78,6 +78,7 @@ int run_cpr(const CprCliOptions& c) {
     return x;
   }();
   const int header = 24, gap = 8, xs = 48;
+  const int annotation = gap + 3 * (xs + 2) + 68;  // beside a lesion: three cross-sections and its label
 
   // One column per branch: its CPR strip, then, beside each lesion, its cross-sections
   // (proximal reference, centre, distal reference) and its label.
@@ -109,7 +110,7 @@ int run_cpr(const CprCliOptions& c) {
       for (double s : {s0 - 2.0, centre, s1 + 2.0}) views.push_back(render_cross_section(volume, path, std::clamp(s, 0.0, path.length_mm()), xs_options));
       beside[n].push_back({static_cast<int>(std::lround(centre / o.pixel_mm)), std::move(views)});
     }
-    const int column = strip.width + (has_lesion ? gap + 3 * xs + 2 * 2 + 70 : 0);
+    const int column = strip.width + (has_lesion ? annotation : 0);
     width += column + gap;
     height = std::max(height, strip.height);
     strips.push_back(std::move(strip));
@@ -136,7 +137,7 @@ int run_cpr(const CprCliOptions& c) {
       draw_text(canvas, fmt::format("L{} {:.0f}%", l.value("id", 0), l.value("degree_percent", 0.0)), vx + 2, top + 14,
                 kLesionColour);
       draw_text(canvas, l.value("plaque", std::string()), vx + 2, top + 30, kText, 0.35);
-      extra = gap + 3 * xs + 2 * 2 + 70;
+      extra = annotation;
     }
     x += strip.width + extra + gap;
   }

@@ -46,10 +46,19 @@ Vec3 volume_extent(const Geometry& g) {
   return {float(g.size[0] * g.spacing[0]), float(g.size[1] * g.spacing[1]), float(g.size[2] * g.spacing[2])};
 }
 
+namespace {
+
+// The point the camera orbits: its look_at, else the centre of the volume box.
+Vec3 orbit_centre(const Camera& camera, const Vec3& ext) {
+  if (camera.look_at) return {float((*camera.look_at)[0]), float((*camera.look_at)[1]), float((*camera.look_at)[2])};
+  return {ext[0] / 2, ext[1] / 2, ext[2] / 2};
+}
+
+}  // namespace
+
 RayFrame ray_frame(const Camera& camera, const Geometry& g, int width, int height) {
   Vec3 ext = volume_extent(g);
-  Vec3 centre{ext[0] / 2, ext[1] / 2, ext[2] / 2};
-  if (camera.look_at) centre = {float((*camera.look_at)[0]), float((*camera.look_at)[1]), float((*camera.look_at)[2])};
+  const Vec3 centre = orbit_centre(camera, ext);
   float radius = 0.5f * std::sqrt(ext[0] * ext[0] + ext[1] * ext[1] + ext[2] * ext[2]);
   double az = camera.azimuth_deg * std::numbers::pi / 180;
   double el = std::clamp(camera.elevation_deg, -89.9, 89.9) * std::numbers::pi / 180;
@@ -97,8 +106,7 @@ double fill_zoom(const Camera& camera, const Geometry& g, int width, int height)
   unit.perspective = false;
   const RayFrame f = ray_frame(unit, g, width, height);
   const Vec3 ext = volume_extent(g);
-  Vec3 centre{ext[0] / 2, ext[1] / 2, ext[2] / 2};
-  if (camera.look_at) centre = {float((*camera.look_at)[0]), float((*camera.look_at)[1]), float((*camera.look_at)[2])};
+  const Vec3 centre = orbit_centre(camera, ext);
   double half_u = 0, half_v = 0;
   for (int corner = 0; corner < 8; ++corner) {
     Vec3 q;
