@@ -101,11 +101,14 @@ int run_cpr(const CprCliOptions& c) {
       }
       draw_line(strip, 0, y0, 0, y1, kLesionColour);
       draw_line(strip, strip.width - 1, y0, strip.width - 1, y1, kLesionColour);
-      // The lesion's centre is its point of minimal diameter.
+      // The lesion's centre: as the detector placed it (its most severe point); files
+      // from before centre_arc_mm was written: the point of minimal diameter.
       double centre = 0.5 * (s0 + s1), best = INFINITY;
-      for (size_t k = 0; k < b.arc_mm.size(); ++k)
-        if (b.arc_mm[k] >= s0 && b.arc_mm[k] <= s1 && std::isfinite(b.diameter_mm[k]) && b.diameter_mm[k] < best)
-          best = b.diameter_mm[k], centre = b.arc_mm[k];
+      if (l.contains("centre_arc_mm")) centre = l.value("centre_arc_mm", centre);
+      else
+        for (size_t k = 0; k < b.arc_mm.size(); ++k)
+          if (b.arc_mm[k] >= s0 && b.arc_mm[k] <= s1 && std::isfinite(b.diameter_mm[k]) && b.diameter_mm[k] < best)
+            best = b.diameter_mm[k], centre = b.arc_mm[k];
       std::vector<Image> views;
       for (double s : {s0 - 2.0, centre, s1 + 2.0}) views.push_back(render_cross_section(volume, path, std::clamp(s, 0.0, path.length_mm()), xs_options));
       beside[n].push_back({static_cast<int>(std::lround(centre / o.pixel_mm)), std::move(views)});

@@ -150,6 +150,26 @@ RayFan sample_rays(const Volume<float>& ct, const CentrelinePoint& cp, int nr, d
   return f;
 }
 
+// A ray's 75 %-25 % edge width: where its normalised profile (S - b) / (L - b) first
+// falls below 0.75 and then below 0.25, walking out; -1 where the ray starts below 0.9
+// (a lumen narrower than the blur) or does not fall to 0.25 before its limit.
+double edge_width_75_25(const RayFan& f, int j, double b, double L, double limit) {
+  const double c = std::max(L - b, 1.0);
+  auto q = [&](int i) { return (f.smooth(j, i) - b) / c; };
+  if (q(0) < 0.9) return -1;
+  double r75 = -1;
+  for (int i = 1; i < f.m && (i - 1) * f.h <= limit; ++i) {
+    const double q0 = q(i - 1), q1 = q(i);
+    for (double level : {0.75, 0.25}) {
+      if (!(q0 >= level && q1 < level)) continue;
+      const double r = f.h * (i - 1 + (q0 - level) / std::max(q0 - q1, 1e-9));
+      if (level == 0.75 && r75 < 0) r75 = r;
+      else if (level == 0.25 && r75 >= 0) return r - r75;
+    }
+  }
+  return -1;
+}
+
 // One cross-section by rays (cross_section.h): the limit of each ray, then the
 // partial-volume integral of the lumen fraction up to it, without the calcium's rim.
 // The neighbours' points within reach of a centreline point (their lumen can meet a ray).
@@ -183,8 +203,9 @@ void measure_rays(const Volume<float>& ct, const CentrelinePoint& cp, double r_l
   for (int j = 0; j < nr && !section_calcium; ++j)
     for (int i = 0; i < f.m && i * h <= search; ++i)
       if (f.smooth(j, i) >= C) section_calcium = true;
+  cs.holds_calcium = section_calcium;
   const double event_hu = section_calcium ? bright_hu : C;
-  std::vector<double> limit(nr, 0.0), b(nr, B);
+  std::vector<double> limit(nr, 0.0), b(nr, B), edge_width(nr, -1.0);
   std::vector<uint8_t> masked(nr, 0);
   std::vector<std::array<double, 2>> calcium;  // in-plane positions of calcium samples
   for (int j = 0; j < nr; ++j) {
@@ -226,6 +247,7 @@ void measure_rays(const Volume<float>& ct, const CentrelinePoint& cp, double r_l
         if (f.wide(j, i) < f.wide(j, lowest)) lowest = i;
       limit[j] = lowest * h;
       b[j] = std::clamp(f.wide(j, lowest), B - kMaxSectorDrop * contrast, B + kMaxSectorRise * contrast);
+      edge_width[j] = edge_width_75_25(f, j, b[j], L, limit[j]);
     }
     const double t = 2 * M_PI * j / nr;
     for (int i = 0; i < f.m; ++i)
@@ -264,6 +286,10 @@ void measure_rays(const Volume<float>& ct, const CentrelinePoint& cp, double r_l
         if (f.smooth(j, i) >= bright_hu) cs.calcium_mm2 += std::max(0.125 * h, i * h) * h * dtheta;
   }
   cs.masked_share = 1.0 - double(kept) / nr;
+  std::vector<double> widths;
+  for (int j = 0; j < nr; ++j)
+    if (!masked[j] && edge_width[j] > 0) widths.push_back(edge_width[j]);
+  cs.edge_width_mm = widths.size() * 2 >= static_cast<size_t>(nr) ? quantile(widths, 0.5) : 0.0;
   const double scale = kept > 0 ? double(nr) / kept : 0.0;
   cs.area_mm2 = std::max(area, 0.0) * scale;
   cs.calcium_mm2 *= scale;

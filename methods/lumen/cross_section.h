@@ -28,6 +28,9 @@
 // calcium_rim_mm of calcium and darker than blood are not lumen (the blooming's tail in
 // the tissue beside it). The calcium area is the bright part (S >= L + bright_factor
 // (L - B)) of the rays that reach C.
+// The edge width, for the scan's PSF (arc_deconvolution.h): per ray that ends at an edge
+// and starts at >= 0.9 of the lumen level, the distance from the first fall of
+// (S - b) / (L - b) below 0.75 to the next below 0.25; the section's median.
 #include <vector>
 
 #include "framework/volume/volume.h"
@@ -44,11 +47,13 @@ struct CrossSectionParams {
 struct CrossSection {
   double area_mm2 = 0;          // lumen area
   double calcium_mm2 = 0;       // samples at or above C
+  bool holds_calcium = false;   // a smoothed sample within the edge search reaches C: rays end at edges
   double lumen_hu = 0, background_hu = 0, calcium_hu = 0;
   double noise_hu = 0;          // the ring's robust noise sigma
   double centre_hu = 0;         // the core level at this point
   double disc_radius_mm = 0;
   double masked_share = 0;      // of the rays, run into a neighbouring branch's lumen
+  double edge_width_mm = 0;     // median 75 %-25 % width of the rays' edges (0: under half of the rays have one)
 };
 
 // Another branch's lumen near this one (the parent at a side branch's origin, a child

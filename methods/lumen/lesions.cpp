@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "methods/lumen/arc_deconvolution.h"
+
 namespace stenomap {
 namespace {
 
@@ -51,7 +53,7 @@ std::vector<double> local_linear(const std::vector<double>& d, const std::vector
 }  // namespace
 
 BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections, double excluded_start_mm,
-                             const std::vector<uint8_t>& junction, const LesionParams& p) {
+                             const std::vector<uint8_t>& junction, const LesionParams& p, double psf_sigma_mm) {
   BranchProfile pr;
   const size_t n = b.points.size();
   pr.sections = std::move(sections);
@@ -61,13 +63,23 @@ BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections
   const double total = b.length_mm();
   for (size_t k = 0; k < n; ++k) {
     arc[k] = b.points[k].arc_mm;
-    pr.diameter_mm[k] = 2.0 * std::sqrt(pr.sections[k].area_mm2 / M_PI);
     const bool in_parent = arc[k] < excluded_start_mm;
     const bool at_start = arc[k] < p.end_margin_mm;
     const bool at_end = arc[k] > total - p.end_margin_mm;
     const bool masked = pr.sections[k].masked_share > p.max_masked_share;
     if (in_parent || at_start || at_end || masked) pr.measurable[k] = 0;
   }
+  std::vector<double> area(n);
+  for (size_t k = 0; k < n; ++k) area[k] = pr.sections[k].area_mm2;
+  const double step = n > 1 ? (arc[n - 1] - arc[0]) / double(n - 1) : 0.0;
+  // A section holding calcium ends its rays at edges, not by integrating the blur: it is
+  // not a blurred area and keeps its measured value.
+  std::vector<uint8_t> blurred(n);
+  for (size_t k = 0; k < n; ++k) blurred[k] = pr.measurable[k] && !pr.sections[k].holds_calcium;
+  const std::vector<double> deblurred = deconvolve_arc_profile(area, blurred, step, psf_sigma_mm, p.deblur_iterations);
+  for (size_t k = 0; k < n; ++k)
+    if (blurred[k]) area[k] = deblurred[k];
+  for (size_t k = 0; k < n; ++k) pr.diameter_mm[k] = 2.0 * std::sqrt(std::max(area[k], 0.0) / M_PI);
   // The reference is fitted away from junctions, where a side branch's lumen inflates
   // the cross-section.
   std::vector<uint8_t> fit(n);
@@ -84,7 +96,7 @@ BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections
   std::vector<double> g(n, 0.0), ga(n, 0.0);
   for (size_t k = 0; k < n; ++k) {
     const double a_ref = M_PI * 0.25 * ref[k] * ref[k];
-    const double a = pr.sections[k].area_mm2;
+    const double a = area[k];
     pr.lumen_area_mm2[k] = a;
     if (ref[k] <= 0) continue;
     g[k] = 1.0 - pr.diameter_mm[k] / ref[k];
@@ -99,6 +111,16 @@ BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections
     pr.area_degree[k] = pr.measurable[k] ? std::clamp(ga[k], 0.0, 1.0) : 0.0;
   }
   return pr;
+}
+
+double psf_sigma_from_sections(const std::vector<std::vector<CrossSection>>& sections) {
+  std::vector<double> w;
+  for (const auto& branch : sections)
+    for (const CrossSection& cs : branch)
+      if (cs.edge_width_mm > 0) w.push_back(cs.edge_width_mm);
+  if (w.size() < 20) return 0.0;
+  std::nth_element(w.begin(), w.begin() + w.size() / 2, w.end());
+  return psf_sigma_from_edge_width(w[w.size() / 2]);
 }
 
 std::vector<Lesion> find_lesions(const Branch& b, const BranchProfile& pr, const LesionParams& p) {
@@ -135,7 +157,7 @@ std::vector<Lesion> find_lesions(const Branch& b, const BranchProfile& pr, const
     l.branch = b.id;
     l.first = s, l.last = e, l.centre = c;
     l.start_mm = b.points[s].position_mm, l.end_mm = b.points[e].position_mm, l.centre_mm = b.points[c].position_mm;
-    l.start_arc_mm = b.points[s].arc_mm, l.end_arc_mm = b.points[e].arc_mm;
+    l.start_arc_mm = b.points[s].arc_mm, l.end_arc_mm = b.points[e].arc_mm, l.centre_arc_mm = b.points[c].arc_mm;
     l.length_mm = l.end_arc_mm - l.start_arc_mm;
     l.degree = pr.degree[c];
     l.area_degree = pr.area_degree[c];

@@ -5,6 +5,8 @@
 //   d_ref^0 = 75th percentile of d over +-reference_window_mm; then, three times, the points
 //   with d >= (1 - healthy_drop) d_ref are "healthy" and d_ref(s) is the local linear
 //   least-squares fit of d against arc over the healthy points of the window.
+// Area: the ray integral of each cross-section, with the along-arc blur undone
+// (arc_deconvolution.h); d = 2 sqrt(A / pi).
 // Degree per point: the % diameter stenosis g = 1 - d / d_ref (clamped to [0, 1],
 // Gaussian-smoothed over degree_smooth_mm), and the % area stenosis 1 - A / A_ref.
 // Lesions: runs of g >= run_threshold merged over gaps shorter than merge_gap_mm whose
@@ -27,12 +29,14 @@ struct LesionParams {
   double run_threshold = 0, merge_gap_mm = 0, min_degree = 0, end_margin_mm = 0;
   double significant_degree = 0;  // T_constrict: a lesion at or above it is significant
   double max_masked_share = 0;    // a section with more of its rays in a neighbour's lumen is not measured
+  double psf_sigma_mm = 0;        // < 0: from the scan's edges; 0: the area profile is not deconvolved
+  int deblur_iterations = 0;      // Richardson-Lucy steps along the arc (arc_deconvolution.h)
 };
 
 // A branch's profile: per point of the branch.
 struct BranchProfile {
   std::vector<CrossSection> sections;
-  std::vector<double> lumen_area_mm2;        // A, of the ray integral (cross_section.h)
+  std::vector<double> lumen_area_mm2;        // A: the ray integral (cross_section.h), deconvolved along the arc
   std::vector<double> diameter_mm;           // d = 2 sqrt(A / pi)
   std::vector<double> reference_mm, degree, area_degree;
   std::vector<uint8_t> measurable;  // 0 at the branch ends and inside a parent's lumen
@@ -42,7 +46,7 @@ struct Lesion {
   int id = 0, branch = 0;
   size_t first = 0, last = 0, centre = 0;  // point indices on the branch
   std::array<double, 3> start_mm{}, end_mm{}, centre_mm{};
-  double start_arc_mm = 0, end_arc_mm = 0, length_mm = 0;
+  double start_arc_mm = 0, end_arc_mm = 0, centre_arc_mm = 0, length_mm = 0;
   double mld_mm = 0, mla_mm2 = 0, reference_diameter_mm = 0;
   double degree = 0, area_degree = 0;  // fractions
   std::string plaque;                  // calcified, mixed, noncalcified
@@ -51,9 +55,14 @@ struct Lesion {
 };
 
 // `excluded_start_mm`: the branch's first mm lie inside (or next to) its parent's lumen;
-// `junction`: per point, 1 where a side branch leaves (not used for the reference).
+// `junction`: per point, 1 where a side branch leaves (not used for the reference);
+// `psf_sigma_mm`: the along-arc blur to undo (0: none).
 BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections, double excluded_start_mm,
-                             const std::vector<uint8_t>& junction, const LesionParams& p);
+                             const std::vector<uint8_t>& junction, const LesionParams& p, double psf_sigma_mm);
+
+// The scan's PSF sigma from the 75 %-25 % edge widths of its cross-sections (their
+// median; 0 when fewer than 20 sections have one).
+double psf_sigma_from_sections(const std::vector<std::vector<CrossSection>>& sections);
 
 std::vector<Lesion> find_lesions(const Branch& b, const BranchProfile& profile, const LesionParams& p);
 

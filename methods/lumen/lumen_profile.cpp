@@ -118,7 +118,8 @@ LumenProfileParams LumenProfileParams::from(const ParamSet& s) {
                      static_cast<int>(s.get_int("rays"))};
   p.lesions = {s.get_float("reference_window_mm"), s.get_float("healthy_drop"), s.get_float("degree_smooth_mm"),
                s.get_float("run_threshold"),       s.get_float("merge_gap_mm"), s.get_float("min_degree"),
-               s.get_float("end_margin_mm"),       s.get_float("T_constrict"),  s.get_float("max_masked_share")};
+               s.get_float("end_margin_mm"),       s.get_float("T_constrict"),  s.get_float("max_masked_share"),
+               s.get_float("psf_sigma_mm"),        static_cast<int>(s.get_int("deblur_iterations"))};
   p.min_contrast_fraction = s.get_float("min_contrast_fraction");
   p.map_taper = s.get_float("map_taper");
   p.mask_neighbours = s.get_bool("mask_neighbours");
@@ -154,6 +155,8 @@ ParamSchema lumen_profile_params() {
       float_param("bright_factor", 0.1, 0.02, 2, "", "smoothed samples above lumen + factor (lumen - background) are calcium blooming or another bright structure, not lumen"),
       float_param("reference_window_mm", 8, 1, 50, "mm", "half window of the robust reference-diameter fit"),
       float_param("healthy_drop", 0.12, 0.05, 0.9, "", "points narrower than (1 - drop) d_ref do not fit the reference"),
+      float_param("psf_sigma_mm", -1, -1, 3, "mm", "the along-vessel blur undone in the lumen-area profile: < 0 from the scan's own edges (75-25 % width / 1.349), 0 none"),
+      int_param("deblur_iterations", 20, 0, 500, "", "Richardson-Lucy steps of the along-vessel deconvolution of the area profile"),
       float_param("degree_smooth_mm", 0.3, 0, 5, "mm", "Gaussian smoothing of the degree along the arc"),
       float_param("end_margin_mm", 1.0, 0, 10, "mm", "no degree at branch ends (the reference is one-sided there)"),
       float_param("run_threshold", 0.25, 0, 1, "", "a lesion extends over the points with degree >= this"),
@@ -222,10 +225,15 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
       neighbours[b].push_back(lumen[parent]);
       neighbours[parent].push_back(lumen[b]);
     }
+  std::vector<std::vector<CrossSection>> sections(nb);
   tbb::parallel_for(size_t{0}, nb, [&](size_t b) {
-    const Branch& br = r.tree.branches[b];
-    r.profiles[b] = branch_profile(br, measure_cross_sections(ct, br, p.cross_section, neighbours[b]),
-                                   p.mask_neighbours ? 0.0 : excluded[b], junction[b], p.lesions);
+    sections[b] = measure_cross_sections(ct, r.tree.branches[b], p.cross_section, neighbours[b]);
+  });
+  // The along-arc blur to undo: declared, or the scan's own from its edges.
+  r.psf_sigma_mm = p.lesions.psf_sigma_mm >= 0 ? p.lesions.psf_sigma_mm : psf_sigma_from_sections(sections);
+  tbb::parallel_for(size_t{0}, nb, [&](size_t b) {
+    r.profiles[b] = branch_profile(r.tree.branches[b], std::move(sections[b]), p.mask_neighbours ? 0.0 : excluded[b],
+                                   junction[b], p.lesions, r.psf_sigma_mm);
   });
   drop_low_contrast(r, p.min_contrast_fraction);
   for (size_t b = 0; b < r.tree.branches.size(); ++b) {

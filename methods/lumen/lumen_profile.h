@@ -34,6 +34,7 @@ struct LumenProfileResult {
   IntensityModel model;
   CentrelineTree tree;
   std::vector<BranchProfile> profiles;  // one per branch
+  double psf_sigma_mm = 0;              // the along-arc blur undone (declared or estimated)
   std::vector<Lesion> lesions;
   Volume<float> map;                    // [0,1]: the degree on lesion voxels
   std::vector<std::string> notes;       // e.g. "no vessel found"
