@@ -60,6 +60,29 @@ TEST_CASE("three straight tubes: one lesion per stenosis, at its centre, ordered
   REQUIRE(found.size() == 3);
   CHECK(found[0] < found[1]);
   CHECK(found[1] < found[2]);
+  // The PSF read from the tubes' edges: the 0.4 mm blur with the 0.35 mm voxel's box and
+  // the linear interpolation's tent (sqrt(0.4^2 + 0.35^2 / 4) = 0.437 mm).
+  CHECK(r.psf_sigma_mm == Approx(0.437).epsilon(0.1));
+  // Without the along-arc deblur the degrees read lower, and further from the truth.
+  LumenProfileParams plain = p;
+  plain.lesions.psf_sigma_mm = 0;
+  const LumenProfileResult r0 = detect_lesions(d.image, plain);
+  REQUIRE(r0.lesions.size() == 3);
+  double err = 0, err0 = 0;
+  for (const auto& s : d.meta["stenoses"]) {
+    const std::array<double, 3> c{s["centre_mm"][0], s["centre_mm"][1], s["centre_mm"][2]};
+    const double truth = s["obstruction_percent"].get<double>() / 100.0;
+    auto nearest = [&](const LumenProfileResult& x) {
+      const Lesion* best = nullptr;
+      for (const Lesion& l : x.lesions)
+        if (!best || distance(l.centre_mm, c) < distance(best->centre_mm, c)) best = &l;
+      return best->degree;
+    };
+    INFO("stenosis " << truth << ": " << nearest(r) << " deblurred, " << nearest(r0) << " not");
+    CHECK(nearest(r) >= nearest(r0) - 0.02);
+    err += std::abs(nearest(r) - truth), err0 += std::abs(nearest(r0) - truth);
+  }
+  CHECK(err < err0);
 }
 
 TEST_CASE("the lesion map holds the degree on the lesions only and its threshold finds the severe ones", "[lumen]") {
