@@ -6,6 +6,7 @@
 
 #include "app/command.h"
 #include "framework/io/image_io.h"
+#include "framework/util/memory_budget.h"
 #include "framework/registry/registry.h"
 #include "framework/volume/hu_check.h"
 #include "framework/util/atomic_file.h"
@@ -44,6 +45,7 @@ Command lesions_command(CLI::App& parent) {
             }
             const ParamSet params = Registry::instance().resolve(PluginKind::Measure, "lumen_profile", set);
             const LumenProfileParams p = LumenProfileParams::from(params);
+            check_memory_for(o->in, kMapBytesPerVoxel, "`stenomap lesions`");
             Volume<float> image = read_volume<float>(o->in);
             require_finite(image, o->in);
             const std::string warning = hu_warning(image);

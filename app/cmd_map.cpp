@@ -6,6 +6,7 @@
 #include "app/command.h"
 #include "framework/config/experiment.h"
 #include "framework/io/image_io.h"
+#include "framework/util/memory_budget.h"
 #include "framework/registry/registry.h"
 #include "framework/volume/hu_check.h"
 #include "framework/util/conventions.h"
@@ -52,6 +53,7 @@ Command map_command(CLI::App& parent) {
               throw usage_error(measure, "`stenomap map` runs lumen_profile, stenosis_map or stenosis_map_published; use `stenomap measure` for others");
             // The detection threshold: a detector that declares T_constrict sets it.
             const double t_constrict = params.has("T_constrict") ? params.get_float("T_constrict") : kDefaultTConstrict;
+            check_memory_for(o->in, kMapBytesPerVoxel, "`stenomap map`");
             Volume<float> image = read_volume<float>(o->in);
             require_finite(image, o->in);
             if (const std::string w = hu_warning(image); !w.empty()) fmt::print(stderr, "stenomap: warning: {}: {}\n", o->in, w);

@@ -12,6 +12,7 @@
 #include "app/command.h"
 #include "framework/registry/parameter.h"
 #include "framework/util/error.h"
+#include "framework/util/memory_budget.h"
 #include "framework/util/progress.h"
 #include "framework/util/provenance.h"
 
@@ -26,6 +27,10 @@ int main(int argc, char** argv) {
   bool quiet = false;
   app.add_option("--threads", threads, "Worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
   app.add_flag("--quiet", quiet, "No progress output");
+  std::string max_memory;
+  app.add_option("--max-memory", max_memory,
+                 "Memory the preflight plans with, e.g. 16G or 512M (default: what the machine and its limits leave "
+                 "free; 0: no check). A command whose estimated need exceeds it is refused before reading");
 
   std::vector<cli::Command> commands;
   auto table = cli::command_table();
@@ -38,7 +43,7 @@ int main(int argc, char** argv) {
   const CLI::App* level = &app;
   for (int i = 1; i < argc; ++i) {
     const std::string word = argv[i];
-    if (level == &app && word == "--threads") {
+    if (level == &app && (word == "--threads" || word == "--max-memory")) {
       ++i;
       continue;
     }
@@ -74,6 +79,14 @@ int main(int argc, char** argv) {
   }
 
   Progress::set_quiet(quiet);
+  if (!max_memory.empty()) {
+    try {
+      set_memory_budget(parse_memory_size(max_memory));
+    } catch (const Error& e) {
+      fmt::print(stderr, "stenomap: error: {}: {}\n", e.subject(), e.reason());
+      return e.exit_code();
+    }
+  }
   unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads > 0 ? static_cast<size_t>(threads) : hw);
   try {

@@ -9,6 +9,7 @@
 #include "eval/scorer.h"
 #include "eval/segment_grades.h"
 #include "framework/io/image_io.h"
+#include "framework/util/memory_budget.h"
 #include "framework/registry/registry.h"
 #include "framework/volume/hu_check.h"
 #include "framework/util/atomic_file.h"
@@ -70,6 +71,7 @@ std::vector<DatasetSource> list_datasets(const DatasetSpec& spec, int64_t seed) 
     out.push_back({name, [spec, image, name] {
                      SweepDataset d;
                      d.name = name;
+                     check_memory_for(image, kMapBytesPerVoxel, "a sweep's map");
                      d.image = read_volume<float>(image);
                      require_finite(d.image, image);
                      if (const std::string w = hu_warning(d.image); !w.empty())

@@ -3,7 +3,7 @@ stenomap_layer(framework)
 configure_file(util/library_versions.h.in ${CMAKE_BINARY_DIR}/generated/framework/util/library_versions.h @ONLY)
 
 add_library(stenomap_util STATIC
-  util/atomic_file.cpp util/folder_lock.cpp util/progress.cpp util/provenance.cpp util/results.cpp
+  util/atomic_file.cpp util/folder_lock.cpp util/memory_budget.cpp util/progress.cpp util/provenance.cpp util/results.cpp
   ${CMAKE_BINARY_DIR}/generated/code_version.cpp)
 add_dependencies(stenomap_util stenomap_version_file)
 target_include_directories(stenomap_util PUBLIC ${CMAKE_BINARY_DIR}/generated)
@@ -22,7 +22,8 @@ target_link_libraries(stenomap_config PUBLIC stenomap_registry yaml-cpp)
 
 # The only ITK-heavy target of the core; keep ITK includes in few files.
 add_library(stenomap_io STATIC io/image_io.cpp io/header_check.cpp)
-target_link_libraries(stenomap_io PUBLIC stenomap_volume ${ITK_LIBRARIES})
+find_package(ZLIB REQUIRED)  # the compressed MetaImage check (zlib1g-dev)
+target_link_libraries(stenomap_io PUBLIC stenomap_volume ${ITK_LIBRARIES} PRIVATE ZLIB::ZLIB)
 
 add_library(stenomap_sweep STATIC sweep/sweep_plan.cpp sweep/sweep_runner.cpp)
 target_link_libraries(stenomap_sweep PUBLIC stenomap_config stenomap_volume)

@@ -19,11 +19,16 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <optional>
+#include <vector>
+
+#include <zlib.h>
 
 #include "framework/io/itk_bridge.h"
 #include "framework/io/header_check.h"
 #include "framework/util/atomic_file.h"
 #include "framework/util/error.h"
+#include "framework/util/memory_budget.h"
 
 namespace fs = std::filesystem;
 
@@ -77,15 +82,21 @@ void check_readable_file(const std::string& path) {
                                           readable_formats()));
 }
 
-// ITK's MetaImage reader only warns when the data is shorter than the header promises,
-// and returns a partly filled image. Check the promise against the file first.
-void check_metaimage_complete(const std::string& path, const itk::ImageIOBase& io) {
-  std::string ext = full_extension(path);
-  if (ext != ".mha" && ext != ".mhd") return;
-  std::ifstream in(path, std::ios::binary);
-  std::string line, data_file;
+// Where a MetaImage's voxel data lies, from its header.
+struct MetaImageData {
+  std::string where;             // the file holding the data
+  std::streamoff offset = 0;     // of the data in it
+  uintmax_t available = 0;       // bytes from there to the end
   bool compressed = false;
   long long compressed_size = -1;
+};
+
+std::optional<MetaImageData> metaimage_data(const std::string& path) {
+  std::string ext = full_extension(path);
+  if (ext != ".mha" && ext != ".mhd") return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  std::string line, data_file;
+  MetaImageData d;
   std::streamoff header_end = 0;
   while (std::getline(in, line)) {
     auto eq = line.find('=');
@@ -93,30 +104,81 @@ void check_metaimage_complete(const std::string& path, const itk::ImageIOBase& i
     std::string key = line.substr(0, line.find_first_of(" =")), value = line.substr(eq + 1);
     value.erase(0, value.find_first_not_of(" \t"));
     while (!value.empty() && (value.back() == '\r' || value.back() == ' ')) value.pop_back();
-    if (key == "CompressedData") compressed = (value == "True" || value == "true");
-    if (key == "CompressedDataSize") compressed_size = std::atoll(value.c_str());
+    if (key == "CompressedData") d.compressed = (value == "True" || value == "true");
+    if (key == "CompressedDataSize") d.compressed_size = std::atoll(value.c_str());
     if (key == "ElementDataFile") {
       data_file = value;
       header_end = in.tellg();
       break;
     }
   }
-  if (data_file.empty()) return;
-  uintmax_t available = 0;
-  std::string where = path;
+  if (data_file.empty()) return std::nullopt;
+  d.where = path;
   if (data_file == "LOCAL") {
-    available = fs::file_size(path) - static_cast<uintmax_t>(header_end);
+    d.offset = header_end;
+    d.available = fs::file_size(path) - static_cast<uintmax_t>(header_end);
   } else {
     fs::path raw = fs::path(path).parent_path() / data_file;
-    if (!fs::exists(raw)) return;  // lists and patterns: left to ITK
-    available = fs::file_size(raw);
-    where = raw.string();
+    if (!fs::exists(raw)) return std::nullopt;  // lists and patterns: left to ITK
+    d.available = fs::file_size(raw);
+    d.where = raw.string();
   }
-  uintmax_t expected = compressed ? (compressed_size > 0 ? static_cast<uintmax_t>(compressed_size) : 0)
-                                  : static_cast<uintmax_t>(io.GetImageSizeInBytes());
-  if (available < expected)
-    throw runtime_error(where, fmt::format("truncated: the header promises {} bytes of voxel data, the file holds {}",
-                                           expected, available));
+  return d;
+}
+
+// ITK's MetaImage reader only warns when the data is shorter than the header promises,
+// and returns a partly filled image. Check the promise against the file first.
+void check_metaimage_complete(const std::string& path, const itk::ImageIOBase& io) {
+  const auto d = metaimage_data(path);
+  if (!d) return;
+  uintmax_t expected = d->compressed ? (d->compressed_size > 0 ? static_cast<uintmax_t>(d->compressed_size) : 0)
+                                     : static_cast<uintmax_t>(io.GetImageSizeInBytes());
+  if (d->available < expected)
+    throw runtime_error(d->where, fmt::format("truncated: the header promises {} bytes of voxel data, the file holds {}",
+                                              expected, d->available));
+}
+
+// ITK's MetaImage reader prints "Uncompress failed" when compressed data is corrupt or
+// short, and returns an image of zeros. Inflate the stream once into a small buffer
+// (nothing is kept) and require exactly the voxel bytes the header promises; a stream
+// that would inflate to more stops there.
+void check_metaimage_inflates(const std::string& path, const itk::ImageIOBase& io) {
+  const auto d = metaimage_data(path);
+  if (!d || !d->compressed) return;
+  const uintmax_t expected = static_cast<uintmax_t>(io.GetImageSizeInBytes());
+  std::ifstream in(d->where, std::ios::binary);
+  in.seekg(d->offset);
+  z_stream z{};
+  if (inflateInit2(&z, 15 + 32) != Z_OK) throw runtime_error(d->where, "cannot start decompression (zlib)");
+  std::vector<unsigned char> input(1 << 16), output(1 << 20);
+  uintmax_t produced = 0;
+  int rc = Z_OK;
+  const uintmax_t limit = d->compressed_size > 0 ? static_cast<uintmax_t>(d->compressed_size) : d->available;
+  uintmax_t consumed = 0;
+  while (rc != Z_STREAM_END && produced <= expected) {
+    if (z.avail_in == 0) {
+      const std::streamsize want = static_cast<std::streamsize>(std::min<uintmax_t>(input.size(), limit - consumed));
+      if (want <= 0) break;
+      in.read(reinterpret_cast<char*>(input.data()), want);
+      const std::streamsize got = in.gcount();
+      if (got <= 0) break;
+      consumed += static_cast<uintmax_t>(got);
+      z.next_in = input.data();
+      z.avail_in = static_cast<uInt>(got);
+    }
+    z.next_out = output.data();
+    z.avail_out = static_cast<uInt>(output.size());
+    rc = inflate(&z, Z_NO_FLUSH);
+    produced += output.size() - z.avail_out;
+    if (rc != Z_OK && rc != Z_STREAM_END) break;
+  }
+  inflateEnd(&z);
+  if (rc != Z_STREAM_END && rc != Z_OK)
+    throw runtime_error(d->where, fmt::format("corrupt compressed voxel data (zlib: {}), after {} of the {} bytes the header promises",
+                                              z.msg ? z.msg : "stream error", produced, expected));
+  if (produced != expected)
+    throw runtime_error(d->where, fmt::format("compressed voxel data inflates to {}{} bytes, the header promises {}",
+                                              produced > expected ? "more than " : "", produced, expected));
 }
 
 itk::ImageIOBase::Pointer open_io(const std::string& path) {
@@ -162,6 +224,10 @@ ImageHeader read_header(const std::string& path) {
   return h;
 }
 
+void check_memory_for(const std::string& path, double bytes_per_voxel, const std::string& what) {
+  check_memory(path, read_header(path).geometry.size, bytes_per_voxel, what);
+}
+
 template <class T>
 Volume<T> read_volume(const std::string& path) {
   register_factories();
@@ -184,6 +250,10 @@ Volume<T> read_volume(const std::string& path) {
       throw runtime_error(path, "is a single slice (2-D), expected a 3-D volume");
     if (io->GetNumberOfComponents() != 1)
       throw runtime_error(path, fmt::format("has {} components per voxel, expected a scalar image", io->GetNumberOfComponents()));
+    // Before a byte of voxel data is read or decompressed.
+    check_memory(path, {static_cast<int64_t>(io->GetDimensions(0)), static_cast<int64_t>(io->GetDimensions(1)), static_cast<int64_t>(io->GetDimensions(2))},
+                 read_bytes_per_voxel(static_cast<double>(io->GetComponentSize())), "reading it");
+    check_metaimage_inflates(path, *io);
     auto reader = itk::ImageFileReader<Image>::New();
     reader->SetFileName(path);
     reader->Update();

@@ -25,6 +25,11 @@ struct ImageHeader {
 
 ImageHeader read_header(const std::string& path);
 
+// The memory preflight (framework/util/memory_budget.h) from the file's header: throws,
+// naming the file, when `what` (bytes_per_voxel of its size, the input included) does not
+// fit. read_volume itself checks the read's own need.
+void check_memory_for(const std::string& path, double bytes_per_voxel, const std::string& what);
+
 template <class T>
 Volume<T> read_volume(const std::string& path);
 

@@ -3,6 +3,7 @@
 // naming the file or key, the documented exit code, and no output file.
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -43,6 +44,19 @@ TEST_CASE("every bad input gives one clear error line, a non-zero exit and no ou
   }
   test::write_file(t / "ndims.mha", "ObjectType = Image\nNDims = -1\nDimSize = 8 10 12\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n");
   test::write_file(t / "ndims_huge.mha", "ObjectType = Image\nNDims = 99999\nDimSize = 8 10 12\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n");
+  // A header that claims 1600^3 floats over 16 bytes of "compressed" data.
+  test::write_file(t / "huge.mha", "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
+                                   "CompressedData = True\nCompressedDataSize = 16\nDimSize = 1600 1600 1600\n"
+                                   "ElementType = MET_FLOAT\nElementDataFile = LOCAL\n0123456789abcdef");
+  {
+    // A compressed volume whose header promises twice the voxels its stream holds.
+    Geometry g;
+    g.size = {4, 4, 4};
+    write_volume(Volume<float>(g, 1.f), t / "short_stream.mha");
+    std::string text = test::read_file(t / "short_stream.mha");
+    text.replace(text.find("DimSize = 4 4 4"), 15, "DimSize = 4 4 8");
+    test::write_file(t / "short_stream.mha", text);
+  }
   std::filesystem::create_directory(t / "folder");
   test::write_file(t / "syntax.yaml", "datasets: [a\n");
   test::write_file(t / "unknown_key.yaml", "datasets: [a]\npipline: {}\n");
@@ -77,6 +91,14 @@ TEST_CASE("every bad input gives one clear error line, a non-zero exit and no ou
       {"mistyped subcommand asking for help", "mpa --help", 2, "unknown command 'mpa'"},
       {"mistyped subcommand of a command group", "bench lesons", 2, "lesons"},
       {"header NDims = -1 (hung ITK's reader)", "info " + d + "/ndims.mha", 1, "ndims.mha: header NDims = '-1': expected an integer from 2 to 4"},
+      {"a header claiming 1600^3 floats: refused by the memory preflight", "--max-memory 8G map " + d + "/huge.mha -o " + d + "/out.mha", 1,
+       "huge.mha: `stenomap map` needs about 61.0 GB (1600x1600x1600 voxels x 16 bytes), 8.0 GB is available"},
+      {"the same, read by info", "info " + d + "/huge.mha --max-memory 8G", 1, "huge.mha: reading it needs about 45.8 GB"},
+      {"the same with the preflight planning for 1 TB: the stream is not zlib", "--max-memory 1T info " + d + "/huge.mha", 1,
+       "huge.mha: corrupt compressed voxel data"},
+      {"a compressed stream shorter than its header", "convert " + d + "/short_stream.mha " + d + "/out.mha", 1,
+       "short_stream.mha: compressed voxel data inflates to 256 bytes, the header promises 512"},
+      {"a bad --max-memory", "--max-memory 2x info " + d + "/nan.mha", 2, "--max-memory: '2x' is not a memory size"},
       {"header NDims = 99999 into map", "map " + d + "/ndims_huge.mha -o " + d + "/out.mha", 1, "header NDims = '99999'"},
   };
   for (const auto& c : cases) {
@@ -89,6 +111,36 @@ TEST_CASE("every bad input gives one clear error line, a non-zero exit and no ou
     CHECK(r.output.find(c.mentions) != std::string::npos);
     CHECK_FALSE(std::filesystem::exists(t / "out.mha"));
   }
+}
+
+TEST_CASE("the memory preflight refuses at once, from the header, what the machine cannot hold", "[cli][errors]") {
+  test::TempDir t;
+  test::write_file(t / "huge.mha", "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
+                                   "CompressedData = True\nCompressedDataSize = 16\nDimSize = 1600 1600 1600\n"
+                                   "ElementType = MET_FLOAT\nElementDataFile = LOCAL\n0123456789abcdef");
+  for (const std::string command : {"map", "lesions"}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto r = test::run_cli("--max-memory 4G " + command + " " + (t / "huge.mha") + " -o " + (t / "out.mha"));
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    INFO(r.output);
+    CHECK(r.exit_code == 1);
+    CHECK(r.output.find("needs about 61.0 GB") != std::string::npos);
+    CHECK(secs < 1.0);
+  }
+  // A volume that fits still runs, under a budget it fits.
+  {
+    Geometry g;
+    g.size = {16, 16, 16};
+    write_volume(Volume<float>(g, -100.f), t / "small.mha");
+  }
+  auto fits = test::run_cli("--max-memory 64M map " + (t / "small.mha") + " --measure stenosis_map -o " + (t / "map.mha"));
+  INFO(fits.output);
+  CHECK(fits.exit_code == 0);
+  CHECK(std::filesystem::exists(t / "map.mha"));
+  auto tight = test::run_cli("--max-memory 32k map " + (t / "small.mha") + " --measure stenosis_map -o " + (t / "map2.mha"));
+  CHECK(tight.exit_code == 1);
+  CHECK(tight.output.find("`stenomap map` needs about 64.0 kB (16x16x16 voxels x 16 bytes), 32.0 kB is available") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(t / "map2.mha"));
 }
 
 TEST_CASE("info reports geometry, pixel type, statistics and NaN count", "[cli]") {
