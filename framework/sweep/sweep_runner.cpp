@@ -27,7 +27,7 @@ namespace stenomap {
 
 nlohmann::json SweepSummary::to_json() const {
   return {{"points", points},   {"datasets", datasets}, {"rows", rows}, {"rows_run", rows_run},
-          {"hessian_computations", hessian_computations}, {"wall_s", wall_s}};
+          {"hessian_computations", hessian_computations}, {"wall_s", wall_s}, {"shard", shard}};
 }
 
 std::string describe_plan(const Experiment& ex, const std::vector<std::string>& names, const std::vector<SweepPoint>& points) {
@@ -47,7 +47,7 @@ std::vector<nlohmann::json> read_result_rows(const std::string& path) {
     if (line.empty()) continue;
     try {
       rows.push_back(nlohmann::json::parse(line));
-    } catch (const nlohmann::json::parse_error&) {
+    } catch (const nlohmann::json::exception&) {
       if (in.peek() != EOF) throw runtime_error(path, "corrupt row in the middle of the file");
       // a torn last line from an interrupted run: dropped, its pair runs again
     }
@@ -92,8 +92,22 @@ SweepSummary run_sweep(const Experiment& ex, const SweepBackend& backend, const 
   const std::string jsonl = (fs::path(opt.out_dir) / "results.jsonl").string();
   std::set<std::pair<size_t, size_t>> done;
   std::vector<nlohmann::json> rows;
+  // The config a folder's rows belong to, recorded before the first row: a resume with
+  // another config (or another shard) would mix rows of two experiments.
+  const std::string started = (fs::path(opt.out_dir) / "sweep.started.json").string();
+  const nlohmann::json begun{{"config", ex.resolved()}, {"shard", fmt::format("{}/{}", opt.shard.index, opt.shard.count)}};
   if (fs::exists(jsonl)) {
     if (!opt.resume) throw usage_error(jsonl, "exists; continue it with --resume or choose another -o folder");
+    if (fs::exists(started)) {
+      const nlohmann::json before = read_json(started);
+      if (before.value("config", nlohmann::json()) != begun["config"])
+        throw usage_error(opt.out_dir, "was begun by another experiment config; --resume continues only the same "
+                                       "experiment (choose another -o folder)");
+      if (before.value("shard", std::string("1/1")) != begun["shard"].get<std::string>())
+        throw usage_error(opt.out_dir, fmt::format("was begun as shard {}, not {}; resume it with --shard {}",
+                                                   before.value("shard", std::string("1/1")), begun["shard"].get<std::string>(),
+                                                   before.value("shard", std::string("1/1"))));
+    }
     rows = read_result_rows(jsonl);
     for (const auto& r : rows) done.insert({r["dataset_index"].get<size_t>(), r["point_index"].get<size_t>()});
     // Drop a torn tail so appends start on a fresh line.
@@ -101,10 +115,12 @@ SweepSummary run_sweep(const Experiment& ex, const SweepBackend& backend, const 
     for (const auto& r : rows) text += r.dump() + "\n";
     write_text_atomically(jsonl, text);
   }
+  if (!fs::exists(started)) write_text_atomically(started, begun.dump(2) + "\n");
   std::ofstream out(jsonl, std::ios::app);
   if (!out) throw runtime_error(jsonl, "cannot open for appending");
 
   SweepSummary summary{points.size(), names.size(), 0, 0, 0, 0};
+  summary.shard = begun["shard"].get<std::string>();
   const size_t pairs = names.size() * points.size();
   Progress progress("sweep " + ex.name, static_cast<int64_t>(pairs));
   std::mutex mutex;  // guards out, rows and summary

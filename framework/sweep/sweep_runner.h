@@ -70,6 +70,7 @@ struct SweepOptions {
 struct SweepSummary {
   size_t points = 0, datasets = 0, rows = 0, rows_run = 0, hessian_computations = 0;
   double wall_s = 0;
+  std::string shard = "1/1";  // the block of (dataset, point) pairs this folder holds
   nlohmann::json to_json() const;
 };
 

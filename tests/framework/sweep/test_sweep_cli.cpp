@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "framework/sweep/sweep_runner.h"
@@ -97,6 +98,67 @@ TEST_CASE("merged shards give the rows and table of a single run", "[sweep][cli]
   REQUIRE(r.exit_code == 0);
   CHECK(rows_of(t / "merged") == rows_of(t / "full"));
   CHECK(test::read_file(t / "merged/table.md") == test::read_file(t / "full/table.md"));
+}
+
+TEST_CASE("a failed shard rerun with --resume leaves no duplicates; merge refuses missing, unfinished and "
+          "mismatched shards", "[sweep][cli]") {
+  test::TempDir t;
+  test::write_file(t / "exp.yaml", kExperiment);
+  auto sweep = [&](const std::string& args) { return test::run_cli("--quiet sweep " + (t / "exp.yaml") + " " + args); };
+  REQUIRE(sweep("-o " + (t / "full")).exit_code == 0);
+  REQUIRE(sweep("-o " + (t / "s1") + " --shard 1/3").exit_code == 0);
+  REQUIRE(sweep("-o " + (t / "s3") + " --shard 3/3").exit_code == 0);
+  // Shard 2 "fails" after its first row: a torn tail and no summary.json, as a killed task leaves.
+  REQUIRE(sweep("-o " + (t / "s2") + " --shard 2/3").exit_code == 0);
+  {
+    auto rows = rows_of(t / "s2");
+    REQUIRE(rows.size() == 4);
+    std::ofstream(t / "s2/results.jsonl") << rows[0].dump() << "\n{\"dataset\":\"three_st";
+    std::filesystem::remove(t / "s2/summary.json");
+  }
+  auto unfinished = test::run_cli("merge " + (t / "s1") + " " + (t / "s2") + " " + (t / "s3") + " -o " + (t / "m"));
+  CHECK(unfinished.exit_code == 1);
+  CHECK(unfinished.output.find("s2: holds no summary.json: its sweep did not finish") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(t / "m/results.jsonl"));
+  // Resumed with another shard or config: refused; with its own: completed without duplicates.
+  auto wrong_shard = sweep("-o " + (t / "s2") + " --shard 1/3 --resume");
+  CHECK(wrong_shard.exit_code == 2);
+  CHECK(wrong_shard.output.find("was begun as shard 2/3, not 1/3") != std::string::npos);
+  test::write_file(t / "other.yaml", std::string(kExperiment).replace(std::string(kExperiment).find("0.3, 0.35, 0.4"), 14, "0.3, 0.35, 0.5"));
+  auto wrong_config = test::run_cli("--quiet sweep " + (t / "other.yaml") + " -o " + (t / "s2") + " --shard 2/3 --resume");
+  CHECK(wrong_config.exit_code == 2);
+  CHECK(wrong_config.output.find("was begun by another experiment config") != std::string::npos);
+  REQUIRE(sweep("-o " + (t / "s2") + " --shard 2/3 --resume").exit_code == 0);
+  CHECK(rows_of(t / "s2").size() == 4);
+  // Missing: a shard left out is named, and nothing is written.
+  auto missing = test::run_cli("merge " + (t / "s1") + " " + (t / "s3") + " -o " + (t / "m"));
+  INFO(missing.output);
+  CHECK(missing.exit_code == 1);
+  CHECK(missing.output.find("the shards hold 8 of the 12 (dataset, point) pairs") != std::string::npos);
+  CHECK(missing.output.find("(shard 2/3)") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(t / "m/results.jsonl"));
+  auto partial = test::run_cli("merge " + (t / "s1") + " " + (t / "s3") + " -o " + (t / "m") + " --allow-incomplete");
+  CHECK(partial.exit_code == 0);
+  CHECK(rows_of(t / "m").size() == 8);
+  // Mismatched: a shard of another config, or a row that differs for the same pair.
+  REQUIRE(test::run_cli("--quiet sweep " + (t / "other.yaml") + " -o " + (t / "o2") + " --shard 2/3").exit_code == 0);
+  auto other = test::run_cli("merge " + (t / "s1") + " " + (t / "o2") + " " + (t / "s3") + " -o " + (t / "m2"));
+  CHECK(other.exit_code == 1);
+  CHECK(other.output.find("was made by another experiment config") != std::string::npos);
+  {
+    auto rows = rows_of(t / "full");
+    rows[0]["E_FP"] = rows[0]["E_FP"].get<double>() + 1;
+    std::ofstream out(t / "full/results.jsonl");
+    for (const auto& r : rows) out << r.dump() << "\n";
+  }
+  auto conflict = test::run_cli("merge " + (t / "s1") + " " + (t / "s2") + " " + (t / "s3") + " " + (t / "full") + " -o " + (t / "m3"));
+  CHECK(conflict.exit_code == 1);
+  CHECK(conflict.output.find("differs from the one in") != std::string::npos);
+  // All three, complete: the single run's rows.
+  auto ok = test::run_cli("merge " + (t / "s1") + " " + (t / "s2") + " " + (t / "s3") + " -o " + (t / "m4"));
+  INFO(ok.output);
+  REQUIRE(ok.exit_code == 0);
+  CHECK(rows_of(t / "m4").size() == 12);
 }
 
 TEST_CASE("datasets run two at a time give the outputs of one at a time", "[sweep][cli]") {
