@@ -325,8 +325,17 @@ class SpecParser {
 
 }  // namespace
 
+namespace {
+std::vector<Scene> parse_spec_unguarded(const YamlReader& r, const std::string& text, const std::string& file, uint64_t seed);
+}  // namespace
+
 std::vector<Scene> parse_spec(const std::string& text, const std::string& file, uint64_t seed) {
   const YamlReader r(file);
+  return r.guard([&] { return parse_spec_unguarded(r, text, file, seed); });
+}
+
+namespace {
+std::vector<Scene> parse_spec_unguarded(const YamlReader& r, const std::string& text, const std::string& file, uint64_t seed) {
   const YAML::Node root = r.parse(text);
   if (!root || root.IsNull()) throw usage_error(file, "empty phantom spec, expected a dataset map or 'datasets:'");
   const SpecParser parser(r, seed);
@@ -345,6 +354,7 @@ std::vector<Scene> parse_spec(const std::string& text, const std::string& file, 
   }
   return scenes;
 }
+}  // namespace
 
 std::vector<Scene> load_spec(const std::string& path, uint64_t seed) {
   std::ifstream in(path, std::ios::binary);

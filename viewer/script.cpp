@@ -24,7 +24,16 @@ std::array<double, 2> pair_of(const render::FigureReader& r, const YAML::Node& n
 
 std::string Script::where(const ScriptAction& a) const { return fmt::format("{}:{}", file, a.line); }
 
+namespace {
+Script load_script_unguarded(const std::string& path);
+}  // namespace
+
 Script load_script(const std::string& path) {
+  return render::FigureReader(path).guard([&] { return load_script_unguarded(path); });
+}
+
+namespace {
+Script load_script_unguarded(const std::string& path) {
   render::FigureReader r(path);
   const YAML::Node root = r.load("script");
   r.keys(root, "script", {"actions"});
@@ -128,5 +137,6 @@ Script load_script(const std::string& path) {
   }
   return s;
 }
+}  // namespace
 
 }  // namespace stenomap::viewer

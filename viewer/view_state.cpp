@@ -22,7 +22,16 @@ std::vector<std::string> text_list(const render::FigureReader& r, const YAML::No
 
 const char* to_string(SelectionMode m) { return kModes[size_t(m)].c_str(); }
 
+namespace {
+ViewState load_view_state_unguarded(const std::string& path);
+}  // namespace
+
 ViewState load_view_state(const std::string& path) {
+  return render::FigureReader(path).guard([&] { return load_view_state_unguarded(path); });
+}
+
+namespace {
+ViewState load_view_state_unguarded(const std::string& path) {
   namespace fs = std::filesystem;
   render::FigureReader r(path);
   const YAML::Node root = r.load("state");
@@ -87,6 +96,7 @@ ViewState load_view_state(const std::string& path) {
   }
   return s;
 }
+}  // namespace
 
 std::string view_state_yaml(const ViewState& s) {
   YAML::Emitter out;

@@ -75,8 +75,17 @@ nlohmann::json Experiment::resolved() const {
   return j;
 }
 
+namespace {
+Experiment parse_experiment_unguarded(const Reader& r, const std::string& text, const std::string& file);
+}  // namespace
+
 Experiment parse_experiment(const std::string& text, const std::string& file) {
-  Reader r(file);
+  const Reader r(file);
+  return r.guard([&] { return parse_experiment_unguarded(r, text, file); });
+}
+
+namespace {
+Experiment parse_experiment_unguarded(const Reader& r, const std::string& text, const std::string& file) {
   const YAML::Node root = r.parse(text);
   if (!root || root.IsNull()) throw usage_error(file, "empty experiment file, expected a map with datasets and pipeline");
   r.keys(root, "the experiment", {"name", "description", "seed", "datasets", "pipeline", "sweep", "scoring", "outputs"});
@@ -200,6 +209,7 @@ Experiment parse_experiment(const std::string& text, const std::string& file) {
   }
   return ex;
 }
+}  // namespace
 
 Experiment load_experiment(const std::string& path) {
   namespace fs = std::filesystem;

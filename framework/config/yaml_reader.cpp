@@ -17,8 +17,9 @@ YAML::Node YamlReader::parse(const std::string& text) const {
   }
 }
 
-void YamlReader::fail(const YAML::Node& at, const std::string& message) const {
-  const YAML::Mark m = at.Mark();
+void YamlReader::fail(const YAML::Node& at, const std::string& message) const { fail_at(at.Mark(), message); }
+
+void YamlReader::fail_at(const YAML::Mark& m, const std::string& message) const {
   if (m.is_null()) throw usage_error(file_, message);
   throw usage_error(fmt::format("{}:{}:{}", file_, m.line + 1, m.column + 1), message);
 }
@@ -26,6 +27,7 @@ void YamlReader::fail(const YAML::Node& at, const std::string& message) const {
 void YamlReader::keys(const YAML::Node& node, const std::string& where, const std::vector<std::string>& allowed) const {
   if (!node.IsMap()) fail(node, fmt::format("{} must be a map", where));
   for (const auto& kv : node) {
+    if (!kv.first.IsScalar()) fail(kv.first, fmt::format("a key of {} must be a plain name, not a list or map", where));
     const std::string k = kv.first.as<std::string>();
     if (std::find(allowed.begin(), allowed.end(), k) != allowed.end()) continue;
     const std::string hint = closest_name(k, allowed);

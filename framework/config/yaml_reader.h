@@ -20,6 +20,18 @@ class YamlReader {
   YAML::Node parse(const std::string& text) const;
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& message) const;
+  // Runs `parse`; a yaml-cpp error it lets out (a list or map where a name or number
+  // belongs: a bad conversion) becomes "file:line:col: <yaml-cpp's message>", a usage
+  // error like every other, not an internal one (found by tests/fuzz/fuzz_experiment).
+  template <class F>
+  auto guard(F&& parse) const -> decltype(parse()) {
+    try {
+      return parse();
+    } catch (const YAML::Exception& e) {
+      fail_at(e.mark, "YAML: " + e.msg);
+    }
+  }
+  [[noreturn]] void fail_at(const YAML::Mark& m, const std::string& message) const;
   // A map whose keys are all in `allowed` (an unknown key names the closest one).
   void keys(const YAML::Node& node, const std::string& where, const std::vector<std::string>& allowed) const;
   void require(const YAML::Node& map, const std::string& key, const std::string& where) const;

@@ -61,7 +61,7 @@ TransferFunction1D read_paraview_preset(const std::string& path, const std::stri
   json doc;
   try {
     doc = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // a syntax error, or a number too large for a double
     throw runtime_error(path, fmt::format("not valid JSON: {}", e.what()));
   }
   if (doc.is_object()) doc = json::array({doc});

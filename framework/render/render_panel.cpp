@@ -67,6 +67,7 @@ void FigureReader::fail(const YAML::Node& at, const std::string& key, const std:
 void FigureReader::keys(const YAML::Node& n, const std::string& where, const std::vector<std::string>& allowed) const {
   if (!n.IsMap()) fail(n, where, "expected a map of keys");
   for (const auto& kv : n) {
+    if (!kv.first.IsScalar()) fail(kv.first, where, "a key must be a plain name, not a list or map");
     auto k = kv.first.as<std::string>();
     if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
       std::string hint = closest_name(k, allowed);

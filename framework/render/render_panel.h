@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "framework/render/renderer.h"
+#include "framework/util/error.h"
 
 namespace stenomap::render {
 
@@ -39,6 +40,16 @@ class FigureReader {
   YAML::Node load(const std::string& what) const;
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& why) const;
+  // Runs `parse`; a yaml-cpp error it lets out (a bad conversion) becomes
+  // "file:line: YAML: ...", a usage error, not an internal one.
+  template <class F>
+  auto guard(F&& parse) const -> decltype(parse()) {
+    try {
+      return parse();
+    } catch (const YAML::Exception& e) {
+      throw usage_error(file_ + ":" + std::to_string(e.mark.line + 1), "YAML: " + e.msg);
+    }
+  }
   void keys(const YAML::Node& n, const std::string& where, const std::vector<std::string>& allowed) const;
   template <class T>
   T scalar(const YAML::Node& n, const std::string& key, T fallback, const char* expected) const {

@@ -26,6 +26,8 @@ nlohmann::json read_json(const std::string& path) {
     return nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
     throw runtime_error(path, fmt::format("invalid JSON at byte {}", e.byte));
+  } catch (const nlohmann::json::exception& e) {  // e.g. a number too large for a double
+    throw runtime_error(path, fmt::format("invalid JSON: {}", e.what()));
   }
 }
 
