@@ -1,6 +1,7 @@
 // stenomap view <volume>: the interactive explorer (docs/viewer.md).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "app/command.h"
@@ -14,7 +15,7 @@ namespace stenomap::cli {
 namespace {
 
 struct ViewOptions {
-  std::string volume, map, features, state, tf, strategy, camera, size, backend, script, screenshot;
+  std::string volume, map, features, lesions, state, tf, strategy, camera, size, backend, script, screenshot;
   std::string save_state = "view_state.yaml";
   std::vector<std::string> assignments;
   int preview_scale = 4;
@@ -30,6 +31,7 @@ int run_view(const ViewOptions& o) {
   if (!o.volume.empty()) state.panel.volume = absolute(o.volume);
   if (!o.map.empty()) state.panel.map = absolute(o.map);
   if (!o.features.empty()) state.features = absolute(o.features);
+  if (!o.lesions.empty()) state.lesions = absolute(o.lesions);
   if (!o.tf.empty()) state.panel.tf = render::read_paraview_preset(o.tf);
   if (!o.backend.empty()) state.backend = render::to_string(render::parse_backend(o.backend));
   if (!o.size.empty()) {
@@ -54,6 +56,11 @@ int run_view(const ViewOptions& o) {
     if (eq == std::string::npos) throw usage_error("--set", fmt::format("expected key=value, found '{}'", a));
     state.panel.set.emplace_back(a.substr(0, eq), a.substr(eq + 1));
   }
+  // A new map classifies at its detector's level (its .json sidecar), as `stenomap render`
+  // and `stenomap score` do, unless --set gives one.
+  if (!o.map.empty() && state.panel.strategy == "stenosis" &&
+      std::none_of(state.panel.set.begin(), state.panel.set.end(), [](const auto& kv) { return kv.first == "t_constrict"; }))
+    if (const auto t = sidecar_t_constrict(o.map)) state.panel.set.emplace_back("t_constrict", fmt::format("{}", *t));
 
   viewer::ViewerOptions options;
   options.backend = render::parse_backend(state.backend);
@@ -76,6 +83,7 @@ Command view_command(CLI::App& parent) {
   app->add_option("volume", o->volume, "Intensity volume (HU); optional with --state");
   app->add_option("--map", o->map, "Stenosis map ([0,1] float or the 8-bit map)");
   app->add_option("--features", o->features, "Feature table (.sft from `stenomap explore`) for the parallel coordinates");
+  app->add_option("--lesions", o->lesions, "lesions.json of `stenomap lesions`: the lesion table (a click on a row moves the crosshair to the lesion and faces the 3D camera to it)");
   app->add_option("--state", o->state, "Open a saved state (the YAML that `save state` writes)");
   app->add_option("--tf", o->tf, "1-D TF as a ParaView JSON preset (default: a ramp over the upper intensities)");
   app->add_option("--strategy", o->strategy, "Classification strategy (default: stenosis with --map, multidim with --features, else tf1d)");

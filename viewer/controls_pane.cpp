@@ -179,6 +179,8 @@ void draw_controls(ViewerUi& ui) {
     if (ui.status_is_error) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", ui.status.c_str());
     else ImGui::TextWrapped("%s", ui.status.c_str());
   }
+  if (!ui.session.lesions().empty() && ImGui::CollapsingHeader("Lesions", ImGuiTreeNodeFlags_DefaultOpen))
+    draw_lesion_table(ui);
   if (ImGui::CollapsingHeader("Classification", ImGuiTreeNodeFlags_DefaultOpen)) strategy_section(ui);
   if (ImGui::CollapsingHeader("Transfer function", ImGuiTreeNodeFlags_DefaultOpen)) draw_tf_editor(ui, 320);
   if (ImGui::CollapsingHeader("Rendering")) rendering_section(ui);

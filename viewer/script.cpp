@@ -41,7 +41,7 @@ Script load_script_unguarded(const std::string& path) {
   if (!list || !list.IsSequence()) r.fail(root, "actions", "expected a list of actions");
   Script s{path, {}};
   const std::vector<std::string> kinds{"set",    "drag",     "click",  "scroll", "brush",      "roi",       "crosshair",
-                                       "invert", "tf_point", "kmeans", "wait",   "save_state", "screenshot"};
+                                       "invert", "tf_point", "kmeans", "wait",   "save_state", "screenshot", "lesion"};
   for (const auto& item : list) {
     if (!item.IsMap() || item.size() != 1) r.fail(item, "actions", "expected one action per list item, e.g. `- wait: 5`");
     const std::string name = item.begin()->first.as<std::string>();
@@ -126,6 +126,10 @@ Script load_script_unguarded(const std::string& path) {
       case K::Wait:
         a.count = r.scalar<int>(item, "wait", 1, "a number of frames");
         if (a.count < 0 || a.count > 100000) r.fail(body, "wait", "expected 0 to 100000 frames");
+        break;
+      case K::Lesion:  // a click on the lesion table's row N (1-based)
+        a.count = r.scalar<int>(item, "lesion", 0, "a row number of the lesion table");
+        if (a.count < 1) r.fail(body, "lesion", "expected a row number from 1");
         break;
       case K::SaveState:
       case K::Screenshot:

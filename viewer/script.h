@@ -32,14 +32,14 @@
 namespace stenomap::viewer {
 
 struct ScriptAction {
-  enum class Kind { Set, Drag, Click, Scroll, Brush, Roi, Crosshair, Invert, TfPoint, KMeans, Wait, SaveState, Screenshot };
+  enum class Kind { Set, Drag, Click, Scroll, Brush, Roi, Crosshair, Invert, TfPoint, KMeans, Wait, SaveState, Screenshot, Lesion };
   Kind kind = Kind::Wait;
   int line = 0;                                            // 1-based line in the script
   std::vector<std::pair<std::string, std::string>> set;    // Set: key, value text
   std::string pane, axis, path;
   std::array<double, 2> from{0, 0}, to{0, 0};              // Drag, Brush (from[0], to[0]), Roi; Click/Crosshair/Scroll: from
   int button = 0;                                          // 0 left, 1 right, 2 middle
-  int count = 0;                                           // Scroll clicks, Wait frames, KMeans k, TfPoint index
+  int count = 0;                                           // Scroll clicks, Wait frames, KMeans k, TfPoint index, Lesion row (1-based)
   int cluster = 0;                                         // KMeans
 };
 

@@ -56,9 +56,10 @@ ViewState load_view_state_unguarded(const std::string& path) {
 
   const YAML::Node v = root["view"];
   if (!v) return s;
-  r.keys(v, "view", {"features", "crosshair", "window", "level", "roi", "clip_to_roi", "follow_crosshair", "axes", "inverted",
+  r.keys(v, "view", {"features", "lesions", "crosshair", "window", "level", "roi", "clip_to_roi", "follow_crosshair", "axes", "inverted",
                      "brush", "selection", "kmeans"});
   s.features = r.scalar<std::string>(v, "features", "", "a path");
+  s.lesions = r.scalar<std::string>(v, "lesions", "", "a path to lesions.json");
   auto at = r.numbers(v, "crosshair", {-1, -1, -1}, 3);
   for (int a = 0; a < 3; ++a) s.crosshair[a] = int64_t(at[a]);
   s.window = r.scalar<double>(v, "window", s.window, "a window width in HU");
@@ -115,6 +116,7 @@ std::string view_state_yaml(const ViewState& s) {
 
   out << YAML::Key << "view" << YAML::Value << YAML::BeginMap;
   if (!s.features.empty()) out << YAML::Key << "features" << YAML::Value << s.features;
+  if (!s.lesions.empty()) out << YAML::Key << "lesions" << YAML::Value << s.lesions;
   out << YAML::Key << "crosshair" << YAML::Value << YAML::Flow << std::vector<int64_t>(s.crosshair.begin(), s.crosshair.end());
   out << YAML::Key << "window" << YAML::Value << render::shortest_text(s.window) << YAML::Key << "level" << YAML::Value
       << render::shortest_text(s.level);

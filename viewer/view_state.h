@@ -15,6 +15,7 @@
 //       ...
 //   view:                         # what only the viewer uses; `stenomap figure` ignores it
 //     features: /data/features.sft
+//     lesions: /data/lesions.json # `stenomap lesions`: the lesion table
 //     crosshair: [32, 32, 32]     # voxel index of the MPR panes
 //     window: 800                 # MPR grey values, HU
 //     level: 200
@@ -46,6 +47,7 @@ struct ViewState {
   render::RenderPanel panel;        // the 3D pane
   std::string backend = "gl";
   std::string features;             // feature table (.sft); "" = none
+  std::string lesions;              // lesions.json of `stenomap lesions`; "" = none
   std::array<int64_t, 3> crosshair{-1, -1, -1};  // -1: the centre
   double window = 800, level = 200;
   std::optional<std::array<int64_t, 6>> roi;

@@ -193,6 +193,14 @@ class ScriptPlayer {
       case K::Screenshot:
         screenshot(a.path);
         break;
+      case K::Lesion: {
+        const size_t row = size_t(a.count) - 1;
+        if (row >= ui.lesion_rows.size())
+          throw usage_error("lesion", fmt::format("the lesion table shows {} rows", ui.lesion_rows.size()));
+        click(ui.lesion_rows[row], 0);  // the real row, through ImGui's input, as a mouse would
+        wait_ = 2;
+        break;
+      }
     }
   }
 

@@ -3,12 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <numbers>
 #include <filesystem>
 
 #include "framework/io/image_io.h"
 #include "framework/render/classification.h"
 #include "framework/render/scene_inputs.h"
 #include "framework/util/error.h"
+#include "methods/lumen/lesion_files.h"
 
 namespace stenomap::viewer {
 namespace {
@@ -57,6 +59,24 @@ ViewerSession::ViewerSession(ViewState state) : state_(std::move(state)) {
     for (const auto& [a, range] : state_.brush) features_->column_index(a);
   } else if (state_.selection == SelectionMode::Brush || state_.selection == SelectionMode::KMeans) {
     throw usage_error("view.selection", fmt::format("selection {} needs a feature table (--features)", to_string(state_.selection)));
+  }
+  if (!state_.lesions.empty()) {
+    // Lesions outside the volume (another scan's file) are refused, not shown off-grid.
+    for (const auto& l : read_lesion_files(state_.lesions).lesions) {
+      LesionRow row;
+      row.id = l.value("id", 0), row.branch = l.value("branch", 0);
+      row.degree_percent = l.value("degree_percent", 0.0), row.length_mm = l.value("length_mm", 0.0);
+      row.mld_mm = l.value("mld_mm", 0.0);
+      row.plaque = l.value("plaque", std::string());
+      row.significant = l.value("significant", false);
+      row.centre_mm = l.value("centre_mm", std::array<double, 3>{});
+      const auto c = g.to_index(row.centre_mm);
+      for (int a = 0; a < 3; ++a)
+        if (!(c[a] >= -0.5 && c[a] <= double(g.size[a]) - 0.5))
+          throw usage_error(state_.lesions, fmt::format("lesion {} lies outside the volume ({}): lesions of another scan?",
+                                                        row.id, g.describe()));
+      lesions_.push_back(row);
+    }
   }
   if (!p.selection.empty() && std::filesystem::exists(p.selection)) {
     loaded_selection_ = read_volume<uint8_t>(p.selection);
@@ -161,6 +181,37 @@ void ViewerSession::apply_links() {
       state_.panel.view.clip.hi[a] = float(double(r[a + 3] + 1) / double(g.size[a]));
     }
   }
+}
+
+// ---- the lesion table
+
+void ViewerSession::select_lesion(size_t index) {
+  if (index >= lesions_.size())
+    throw usage_error("lesion", fmt::format("no lesion row {} (the table has {})", index + 1, lesions_.size()));
+  const LesionRow& l = lesions_[index];
+  const Geometry& g = intensity_.geometry();
+  const auto c = g.to_index(l.centre_mm);
+  std::array<int64_t, 3> voxel;
+  for (int a = 0; a < 3; ++a) voxel[a] = std::llround(c[a]);
+  state_.crosshair = clamp_voxel(g, voxel);
+  // forward = (-sin az cos el, cos az cos el, -sin el) (camera.cpp) = -d, with d the unit
+  // vector from the volume's centre to the lesion: the eye lies beyond the lesion.
+  std::array<double, 3> mid_index;
+  for (int a = 0; a < 3; ++a) mid_index[a] = 0.5 * double(g.size[a] - 1);
+  const auto mid = g.to_physical(mid_index);
+  std::array<double, 3> d{l.centre_mm[0] - mid[0], l.centre_mm[1] - mid[1], l.centre_mm[2] - mid[2]};
+  const double n = std::hypot(d[0], d[1], d[2]);
+  render::Camera& cam = state_.panel.view.camera;
+  if (n > 1e-6) {
+    for (double& v : d) v /= n;
+    cam.elevation_deg = std::asin(std::clamp(d[2], -1.0, 1.0)) * 180 / std::numbers::pi;
+    cam.azimuth_deg = std::atan2(d[0], -d[1]) * 180 / std::numbers::pi;
+  }
+  std::array<double, 3> mm;  // the look-at point, in the volume frame
+  for (int a = 0; a < 3; ++a) mm[a] = (c[a] + 0.5) * g.spacing[a];
+  cam.look_at = mm;
+  selected_lesion_ = index;
+  apply_links();
 }
 
 // ---- the MPR panes

@@ -25,6 +25,15 @@ namespace stenomap::viewer {
 // Up to a million of the volume's values, evenly strided, sorted (for percentiles).
 std::vector<float> sorted_sample(const Volume<float>& v);
 
+// A row of the lesion table (lesions.json of `stenomap lesions`).
+struct LesionRow {
+  int id = 0, branch = 0;
+  double degree_percent = 0, length_mm = 0, mld_mm = 0;
+  std::string plaque;
+  bool significant = false;
+  std::array<double, 3> centre_mm{};  // patient frame
+};
+
 class ViewerSession {
  public:
   // Reads the volume, the map, the feature table and a selection named by the state;
@@ -57,6 +66,15 @@ class ViewerSession {
   void set_window_level(double window, double level);
   void set_roi(const std::array<int64_t, 6>& box);  // clamped, low <= high; selection mode roi
   void clear_roi();
+
+  // --- the lesion table
+  const std::vector<LesionRow>& lesions() const { return lesions_; }
+  std::optional<size_t> selected_lesion() const { return selected_lesion_; }
+  // Moves the crosshair to the lesion's centre (its nearest voxel) and turns the 3D
+  // camera to face it: looking at the lesion from outside the volume, along the line
+  // from the volume's centre through the lesion (patient frame). A usage error when
+  // there is no such row.
+  void select_lesion(size_t index);
 
   // --- parallel coordinates
   texture::PcpLayout pcp_layout(int width, int height) const;
@@ -97,6 +115,8 @@ class ViewerSession {
   Volume<float> intensity_;
   std::optional<Volume<float>> map_;
   std::optional<texture::FeatureTable> features_;
+  std::vector<LesionRow> lesions_;
+  std::optional<size_t> selected_lesion_;
   std::optional<Volume<uint8_t>> loaded_selection_;
   std::optional<texture::Clusters> clusters_;
   texture::RowSelection rows_;

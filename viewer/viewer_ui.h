@@ -105,6 +105,9 @@ struct ViewerUi {
   float pcp_press_y = 0;
   int kmeans_k = 0;             // the k of the next k-means run (0: the state's)
 
+  // lesion table (in the controls): the window position of each row's centre, as last drawn
+  std::vector<ImVec2> lesion_rows;
+
   // transfer-function editor
   std::array<double, 2> tf_range{0, 1};
   std::vector<float> histogram;  // log(1 + count), normalised to [0,1]
@@ -126,6 +129,7 @@ struct ViewerUi {
 std::string view_key(uint64_t scene_version, const render::ViewSettings& v);
 
 void draw_controls(ViewerUi& ui);
+void draw_lesion_table(ViewerUi& ui);
 void draw_tf_editor(ViewerUi& ui, float width);
 void draw_view3d(ViewerUi& ui);
 void draw_mpr_panes(ViewerUi& ui);

@@ -229,3 +229,49 @@ TEST_CASE("script errors stop the viewer with the script's file and line") {
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.output, Catch::Contains("bad.yaml:3") && Catch::Contains("no axis 'nope'"));
 }
+
+TEST_CASE("a click on a lesion row puts the crosshair on the lesion and faces the 3D camera to it") {
+  test::ViewerData d;
+  const Geometry& g = d.scene.intensity.geometry();
+  const auto a = g.to_physical({8, 20, 12}), b = g.to_physical({24, 10, 20.4});
+  nlohmann::json lesion_a{{"id", 1}, {"branch", 0}, {"centre_mm", a}, {"degree_percent", 72.0}, {"length_mm", 5.0},
+                          {"mld_mm", 0.9}, {"plaque", "noncalcified"}, {"significant", true}};
+  nlohmann::json lesion_b{{"id", 2}, {"branch", 1}, {"centre_mm", b}, {"degree_percent", 38.0}, {"length_mm", 3.5},
+                          {"mld_mm", 1.8}, {"plaque", "mixed"}, {"significant", false}};
+  test::write_file(d.path("lesions.json"), nlohmann::json{{"lesions", {lesion_a, lesion_b}}}.dump());
+  test::write_file(d.path("lesions.centrelines.csv"), "branch,parent,point,x,y,z,arc_mm,radius_mm,diameter_mm,reference_mm,degree\n");
+  test::write_file(d.path("map.mha.json"), R"({"T_constrict": 0.45})");  // as `stenomap map` writes it
+  test::write_file(d.path("pick.yaml"), R"(actions:
+  - lesion: 2
+  - save_state: picked.yaml
+  - screenshot: picked.png
+)");
+  auto r = test::run_command("cd " + d.dir.path.string() + " && " + with_xvfb() +
+                             " view volume.mha --map map.mha --lesions lesions.json --script pick.yaml");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const viewer::ViewState s = viewer::load_view_state(d.path("picked.yaml"));
+  CHECK(s.lesions == d.path("lesions.json"));
+  // The map's detection level, from its sidecar.
+  CHECK(std::count(s.panel.set.begin(), s.panel.set.end(), std::pair<std::string, std::string>{"t_constrict", "0.45"}) == 1);
+  // The crosshair within 1 mm of the lesion's centre.
+  std::array<double, 3> at{double(s.crosshair[0]), double(s.crosshair[1]), double(s.crosshair[2])};
+  const auto p = g.to_physical(at);
+  CHECK(std::hypot(p[0] - b[0], p[1] - b[1], p[2] - b[2]) <= 1.0);
+  // The camera looks at the lesion from beyond it: its forward is minus the direction from
+  // the volume's centre to the lesion (camera.cpp: (-sin az cos el, cos az cos el, -sin el)).
+  const auto mid = g.to_physical({0.5 * double(g.size[0] - 1), 0.5 * double(g.size[1] - 1), 0.5 * double(g.size[2] - 1)});
+  std::array<double, 3> dir{b[0] - mid[0], b[1] - mid[1], b[2] - mid[2]};
+  const double n = std::hypot(dir[0], dir[1], dir[2]);
+  const double az = s.panel.view.camera.azimuth_deg * M_PI / 180, el = s.panel.view.camera.elevation_deg * M_PI / 180;
+  const std::array<double, 3> forward{-std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), -std::sin(el)};
+  CHECK(forward[0] * dir[0] / n + forward[1] * dir[1] / n + forward[2] * dir[2] / n == Approx(-1).margin(1e-6));
+  REQUIRE(s.panel.view.camera.look_at.has_value());
+  for (int k = 0; k < 3; ++k) CHECK((*s.panel.view.camera.look_at)[k] == Approx((g.to_index(b)[k] + 0.5) * g.spacing[k]).margin(1e-6));
+  // A row that is not there is the script's error, naming its line.
+  test::write_file(d.path("bad.yaml"), "actions:\n  - wait: 1\n  - lesion: 3\n");
+  auto bad = test::run_command("cd " + d.dir.path.string() + " && " + with_xvfb() +
+                               " view volume.mha --lesions lesions.json --script bad.yaml");
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.output, Catch::Contains("bad.yaml:3") && Catch::Contains("the lesion table shows 2 rows"));
+}
