@@ -10,7 +10,7 @@ pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 
 add_library(stenomap_viewer STATIC
   view_state.cpp viewer_session.cpp render_worker.cpp script.cpp
-  viewer_ui.cpp controls_pane.cpp lesion_table.cpp tf_editor.cpp view3d_pane.cpp mpr_panes.cpp pcp_pane.cpp viewer_app.cpp)
+  viewer_ui.cpp controls_pane.cpp lesion_table.cpp lesion_reading.cpp tf_editor.cpp view3d_pane.cpp mpr_panes.cpp pcp_pane.cpp viewer_app.cpp)
 target_link_libraries(stenomap_viewer
   PUBLIC stenomap_render stenomap_explore stenomap_texture stenomap_io stenomap_lumen
   PRIVATE glfw PkgConfig::IMGUI PkgConfig::EPOXY yaml-cpp fmt::fmt Threads::Threads ${CMAKE_DL_LIBS})

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "viewer/lesion_reading.h"
 #include "viewer/viewer_ui.h"
 
 namespace stenomap::viewer {
@@ -35,8 +36,20 @@ void draw_pcp(ViewerUi& ui) {
   ViewerSession& s = ui.session;
   begin_pane("##pcp", r);
   if (!s.features()) {
+    if (const auto lesion = s.selected_lesion()) {
+      // The selected lesion's reading view (viewer/lesion_reading.h), redrawn when it changes.
+      const std::string key = fmt::format("lesion {}|{}x{}|{},{}", *lesion, r.w, r.h, s.state().window, s.state().level);
+      if (key != ui.reading_key) {
+        ui.reading.upload(render_lesion_reading(s, *lesion, r.w, r.h), true);
+        ui.reading_key = key;
+      }
+      ImGui::GetWindowDrawList()->AddImage(ui.reading.id(), r.min(), ImVec2(float(r.x + ui.reading.width), float(r.y + ui.reading.height)));
+      ImGui::End();
+      return;
+    }
     ImGui::TextDisabled("Parallel coordinates: no feature table.");
     ImGui::TextDisabled("Open one with --features table.sft (`stenomap explore` writes features.sft).");
+    if (!s.lesions().empty()) ImGui::TextDisabled("A click on a lesion row shows its CPR and cross-section here.");
     ImGui::End();
     return;
   }

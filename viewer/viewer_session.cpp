@@ -62,7 +62,9 @@ ViewerSession::ViewerSession(ViewState state) : state_(std::move(state)) {
   }
   if (!state_.lesions.empty()) {
     // Lesions outside the volume (another scan's file) are refused, not shown off-grid.
-    for (const auto& l : read_lesion_files(state_.lesions).lesions) {
+    const LesionReading reading = read_lesion_files(state_.lesions);
+    for (const ProfileBranch& b : reading.branches) branch_points_[b.id] = b.points_mm;
+    for (const auto& l : reading.lesions) {
       LesionRow row;
       row.id = l.value("id", 0), row.branch = l.value("branch", 0);
       row.degree_percent = l.value("degree_percent", 0.0), row.length_mm = l.value("length_mm", 0.0);
@@ -70,6 +72,8 @@ ViewerSession::ViewerSession(ViewState state) : state_(std::move(state)) {
       row.plaque = l.value("plaque", std::string());
       row.significant = l.value("significant", false);
       row.centre_mm = l.value("centre_mm", std::array<double, 3>{});
+      row.start_arc_mm = l.value("start_arc_mm", 0.0), row.end_arc_mm = l.value("end_arc_mm", 0.0);
+      row.centre_arc_mm = l.value("centre_arc_mm", 0.5 * (row.start_arc_mm + row.end_arc_mm));
       const auto c = g.to_index(row.centre_mm);
       for (int a = 0; a < 3; ++a)
         if (!(c[a] >= -0.5 && c[a] <= double(g.size[a]) - 0.5))
@@ -184,6 +188,12 @@ void ViewerSession::apply_links() {
 }
 
 // ---- the lesion table
+
+const std::vector<std::array<double, 3>>& ViewerSession::branch_points(int branch) const {
+  static const std::vector<std::array<double, 3>> none;
+  const auto it = branch_points_.find(branch);
+  return it == branch_points_.end() ? none : it->second;
+}
 
 void ViewerSession::select_lesion(size_t index) {
   if (index >= lesions_.size())

@@ -32,6 +32,7 @@ struct LesionRow {
   std::string plaque;
   bool significant = false;
   std::array<double, 3> centre_mm{};  // patient frame
+  double start_arc_mm = 0, end_arc_mm = 0, centre_arc_mm = 0;  // along its branch
 };
 
 class ViewerSession {
@@ -70,6 +71,9 @@ class ViewerSession {
   // --- the lesion table
   const std::vector<LesionRow>& lesions() const { return lesions_; }
   std::optional<size_t> selected_lesion() const { return selected_lesion_; }
+  // The centreline of a branch of the lesions' tree (patient mm); empty when the file
+  // beside lesions.json does not hold it.
+  const std::vector<std::array<double, 3>>& branch_points(int branch) const;
   // Moves the crosshair to the lesion's centre (its nearest voxel) and turns the 3D
   // camera to face it: looking at the lesion from outside the volume, along the line
   // from the volume's centre through the lesion (patient frame). A usage error when
@@ -116,6 +120,7 @@ class ViewerSession {
   std::optional<Volume<float>> map_;
   std::optional<texture::FeatureTable> features_;
   std::vector<LesionRow> lesions_;
+  std::map<int, std::vector<std::array<double, 3>>> branch_points_;
   std::optional<size_t> selected_lesion_;
   std::optional<Volume<uint8_t>> loaded_selection_;
   std::optional<texture::Clusters> clusters_;

@@ -107,6 +107,8 @@ struct ViewerUi {
 
   // lesion table (in the controls): the window position of each row's centre, as last drawn
   std::vector<ImVec2> lesion_rows;
+  Texture reading;              // the selected lesion's CPR and cross-section (bottom pane, without features)
+  std::string reading_key;
 
   // transfer-function editor
   std::array<double, 2> tf_range{0, 1};

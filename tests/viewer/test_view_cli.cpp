@@ -239,7 +239,16 @@ TEST_CASE("a click on a lesion row puts the crosshair on the lesion and faces th
   nlohmann::json lesion_b{{"id", 2}, {"branch", 1}, {"centre_mm", b}, {"degree_percent", 38.0}, {"length_mm", 3.5},
                           {"mld_mm", 1.8}, {"plaque", "mixed"}, {"significant", false}};
   test::write_file(d.path("lesions.json"), nlohmann::json{{"lesions", {lesion_a, lesion_b}}}.dump());
-  test::write_file(d.path("lesions.centrelines.csv"), "branch,parent,point,x,y,z,arc_mm,radius_mm,diameter_mm,reference_mm,degree\n");
+  {
+    // Branch 1: the middle tube's axis (x = y = extent / 2), along z.
+    std::string csv = "branch,parent,point,x,y,z,arc_mm,radius_mm,diameter_mm,reference_mm,degree\n";
+    const int64_t n = g.size[2];
+    for (int64_t k = 0; k < n; ++k) {
+      const auto p = g.to_physical({0.5 * double(g.size[0]) - 0.5, 0.5 * double(g.size[1]) - 0.5, double(k)});
+      csv += fmt::format("1,-1,{},{},{},{},{},1,2,2,0\n", k, p[0], p[1], p[2], double(k) * g.spacing[2]);
+    }
+    test::write_file(d.path("lesions.centrelines.csv"), csv);
+  }
   test::write_file(d.path("map.mha.json"), R"({"T_constrict": 0.45})");  // as `stenomap map` writes it
   test::write_file(d.path("pick.yaml"), R"(actions:
   - lesion: 2
@@ -252,6 +261,16 @@ TEST_CASE("a click on a lesion row puts the crosshair on the lesion and faces th
   REQUIRE(r.exit_code == 0);
   const viewer::ViewState s = viewer::load_view_state(d.path("picked.yaml"));
   CHECK(s.lesions == d.path("lesions.json"));
+  // The bottom pane (no feature table) shows the lesion's CPR and cross-section: most of
+  // it is image, not the pane's empty background.
+  {
+    auto pane = nlohmann::json::parse(test::read_file(d.path("picked.png.json")))["panes"]["pcp"];
+    const render::Image reading = crop(render::read_png(d.path("picked.png")), pane[0], pane[1], pane[2], pane[3]);
+    size_t lit = 0;
+    for (int y = 0; y < reading.height; ++y)
+      for (int x = 0; x < reading.width; ++x) lit += reading.pixel(x, y)[0] > 40 || reading.pixel(x, y)[1] > 40;
+    CHECK(double(lit) / double(reading.width * reading.height) > 0.2);
+  }
   // The map's detection level, from its sidecar.
   CHECK(std::count(s.panel.set.begin(), s.panel.set.end(), std::pair<std::string, std::string>{"t_constrict", "0.45"}) == 1);
   // The crosshair within 1 mm of the lesion's centre.
