@@ -43,6 +43,7 @@ void draw_lesion_table(ViewerUi& ui) {
   }
   ImGui::EndTable();
   ImGui::TextDisabled("* significant; a click faces the lesion");
+  if (!ui.session.branches().empty()) ImGui::Checkbox("centrelines in 3D", &ui.show_centrelines);
 }
 
 }  // namespace stenomap::viewer

@@ -70,6 +70,32 @@ void draw_view3d(ViewerUi& ui) {
   if (ImGui::IsItemHovered() && io.MouseWheel != 0)
     view.camera.zoom = std::clamp(view.camera.zoom * std::pow(1.1, double(io.MouseWheel)), 0.05, 50.0);
 
+  if (ui.show_centrelines && !ui.session.branches().empty()) {
+    // The lesions' centrelines (patient mm -> the volume frame), drawn over the image; the
+    // selected lesion's stretch in orange.
+    const render::RayFrame now = render::ray_frame(view.camera, g, view.width, view.height);
+    const auto selected = ui.session.selected_lesion();
+    const LesionRow* lesion = selected ? &ui.session.lesions()[*selected] : nullptr;
+    for (const auto& [id, points] : ui.session.branches()) {
+      double arc = 0;
+      ImVec2 prev;
+      bool have_prev = false;
+      for (size_t k = 0; k < points.size(); ++k) {
+        if (k > 0) arc += std::hypot(points[k][0] - points[k - 1][0], points[k][1] - points[k - 1][1], points[k][2] - points[k - 1][2]);
+        const auto idx = g.to_index(points[k]);
+        Vec3 p;
+        for (int a = 0; a < 3; ++a) p[a] = float((idx[a] + 0.5) * g.spacing[a]);
+        ImVec2 s;
+        if (!project(now, r, p, s)) {
+          have_prev = false;
+          continue;
+        }
+        const bool on_lesion = lesion && lesion->branch == id && arc >= lesion->start_arc_mm && arc <= lesion->end_arc_mm;
+        if (have_prev) draw->AddLine(prev, s, on_lesion ? IM_COL32(255, 170, 0, 255) : IM_COL32(0, 230, 230, 200), on_lesion ? 3.0f : 1.5f);
+        prev = s, have_prev = true;
+      }
+    }
+  }
   if (ui.hover_mpr) {  // the crosshair as a 3D cursor
     auto c = ui.session.crosshair();
     Vec3 centre;

@@ -74,6 +74,7 @@ class ViewerSession {
   // The centreline of a branch of the lesions' tree (patient mm); empty when the file
   // beside lesions.json does not hold it.
   const std::vector<std::array<double, 3>>& branch_points(int branch) const;
+  const std::map<int, std::vector<std::array<double, 3>>>& branches() const { return branch_points_; }
   // Moves the crosshair to the lesion's centre (its nearest voxel) and turns the 3D
   // camera to face it: looking at the lesion from outside the volume, along the line
   // from the volume's centre through the lesion (patient frame). A usage error when

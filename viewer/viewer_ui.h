@@ -107,6 +107,7 @@ struct ViewerUi {
 
   // lesion table (in the controls): the window position of each row's centre, as last drawn
   std::vector<ImVec2> lesion_rows;
+  bool show_centrelines = true;  // the lesions' centrelines over the 3D view
   Texture reading;              // the selected lesion's CPR and cross-section (bottom pane, without features)
   std::string reading_key;
 

@@ -270,6 +270,16 @@ TEST_CASE("a click on a lesion row puts the crosshair on the lesion and faces th
     for (int y = 0; y < reading.height; ++y)
       for (int x = 0; x < reading.width; ++x) lit += reading.pixel(x, y)[0] > 40 || reading.pixel(x, y)[1] > 40;
     CHECK(double(lit) / double(reading.width * reading.height) > 0.2);
+    // The centrelines over the 3D view (on by default with lesions): cyan, and the
+    // selected lesion's stretch orange.
+    const render::Image view = view_pane(d.path("picked.png"));
+    size_t cyan = 0;
+    for (int y = 0; y < view.height; ++y)
+      for (int x = 0; x < view.width; ++x) {
+        const uint8_t* c = view.pixel(x, y);
+        cyan += c[0] < 90 && c[1] > 170 && c[2] > 170;
+      }
+    CHECK(cyan > 20);
   }
   // The map's detection level, from its sidecar.
   CHECK(std::count(s.panel.set.begin(), s.panel.set.end(), std::pair<std::string, std::string>{"t_constrict", "0.45"}) == 1);
