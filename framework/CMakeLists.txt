@@ -20,8 +20,14 @@ target_link_libraries(stenomap_registry PUBLIC stenomap_util)
 add_library(stenomap_config STATIC config/experiment.cpp config/yaml_reader.cpp)
 target_link_libraries(stenomap_config PUBLIC stenomap_registry yaml-cpp)
 
+# The fuzz build (clang) stops here: what follows includes ITK, whose Debian headers
+# accept GCC only (CMakeLists.txt, STENOMAP_FUZZ).
+if(STENOMAP_FUZZ)
+  return()
+endif()
+
 # The only ITK-heavy target of the core; keep ITK includes in few files.
-add_library(stenomap_io STATIC io/image_io.cpp io/header_check.cpp)
+add_library(stenomap_io STATIC io/image_io.cpp io/header_check.cpp io/lesion_reading.cpp)
 find_package(ZLIB REQUIRED)  # the compressed MetaImage check (zlib1g-dev)
 target_link_libraries(stenomap_io PUBLIC stenomap_volume ${ITK_LIBRARIES} PRIVATE ZLIB::ZLIB)
 

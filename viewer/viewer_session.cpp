@@ -3,14 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <numbers>
 #include <filesystem>
+#include <numbers>
 
 #include "framework/io/image_io.h"
+#include "framework/io/lesion_reading.h"
 #include "framework/render/classification.h"
 #include "framework/render/scene_inputs.h"
 #include "framework/util/error.h"
-#include "methods/lumen/lesion_files.h"
 
 namespace stenomap::viewer {
 namespace {
