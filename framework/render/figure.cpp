@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "framework/io/image_io.h"
+#include "framework/render/cpr_reading.h"
 #include "framework/render/mpr.h"
 #include "framework/render/render_panel.h"
 #include "framework/render/scene_inputs.h"
@@ -56,7 +57,26 @@ Image render_panel(const FigureReader& r, const YAML::Node& p, const std::string
   std::optional<Volume<float>> map;
   if (p["map"]) map = loaded.map(resolve(data, r.scalar<std::string>(p, "map", "", "a path")), volume.geometry());
 
-  if (r.scalar<std::string>(p, "kind", "render", "render or mpr") == "mpr") {
+  const std::string kind = r.scalar<std::string>(p, "kind", "render", "render, mpr or cpr");
+  if (kind == "cpr") {  // the reading montage of `stenomap cpr`, at its own size
+    const LesionReading reading = read_lesion_files(resolve(data, r.scalar<std::string>(p, "lesions", "", "a path")));
+    std::vector<int> ids;
+    try {
+      ids = chosen_branches(reading, r.scalar<std::string>(p, "branch", "all", "all or a branch id"), "branch");
+    } catch (const Error& e) {
+      r.fail(p["branch"] ? p["branch"] : p, "branch", e.reason());
+    }
+    CprOptions o;
+    o.window = r.scalar<double>(p, "window", o.window, "a window width in HU");
+    o.level = r.scalar<double>(p, "level", o.level, "a level in HU");
+    o.pixel_mm = r.scalar<double>(p, "pixel_mm", o.pixel_mm, "mm per pixel along the vessel");
+    o.half_width_mm = r.scalar<double>(p, "half_width_mm", o.half_width_mm, "mm on each side of the centreline");
+    if (!(o.pixel_mm >= 0.02 && o.pixel_mm <= 5)) r.fail(p["pixel_mm"], "pixel_mm", "expected 0.02 to 5 mm per pixel");
+    if (!(o.half_width_mm >= 1 && o.half_width_mm <= 50)) r.fail(p["half_width_mm"], "half_width_mm", "expected 1 to 50 mm");
+    o.map = map;
+    return render_cpr_montage(volume, reading, ids, o);
+  }
+  if (kind == "mpr") {
     MprOptions o;
     auto at = r.numbers(p, "at", {-1, -1, -1}, 3);
     for (int a = 0; a < 3; ++a) o.at[a] = int64_t(at[a]);
@@ -146,11 +166,13 @@ std::string render_figure(const std::string& yaml_path, const std::string& out_d
   // The whole file is checked before the first panel renders.
   for (size_t i = 0; i < panels.size(); ++i) {
     const YAML::Node p = panels[i];
-    std::vector<std::string> allowed{"caption", "kind", "at", "window", "level", "roi"};
+    std::vector<std::string> allowed{"caption", "kind", "at", "window", "level", "roi", "lesions", "branch", "half_width_mm", "pixel_mm"};
     allowed.insert(allowed.end(), render_panel_keys().begin(), render_panel_keys().end());
     r.keys(p, fmt::format("panels[{}]", i), allowed);
-    auto kind = r.scalar<std::string>(p, "kind", "render", "render or mpr");
-    if (kind != "render" && kind != "mpr") r.fail(p["kind"], "kind", fmt::format("expected render or mpr, found '{}'", kind));
+    auto kind = r.scalar<std::string>(p, "kind", "render", "render, mpr or cpr");
+    if (kind != "render" && kind != "mpr" && kind != "cpr")
+      r.fail(p["kind"], "kind", fmt::format("expected render, mpr or cpr, found '{}'", kind));
+    if (kind == "cpr" && !p["lesions"]) r.fail(p, fmt::format("panels[{}].lesions", i), "missing: the lesions.json of `stenomap lesions`");
     if (!p["volume"]) r.fail(p, fmt::format("panels[{}].volume", i), "missing: the intensity volume of the panel");
     if (kind == "render" && !p["tf"]) r.fail(p, fmt::format("panels[{}].tf", i), "missing: a ParaView preset for the 1-D TF");
   }

@@ -68,6 +68,29 @@ TEST_CASE("stenomap cpr draws each branch with its lesions and writes diameter p
     }
     CHECK(healthy_diameter(csv, b) == Approx(truth).epsilon(0.10));
   }
+  // The same montage as a figure panel (kind cpr) beside a render panel: pixel for pixel
+  // the PNG of `stenomap cpr` (figure: panels from x = 8, y = 0 without a title).
+  write_file(dir / "fig.yaml", fmt::format(R"(panel_size: [96, 96]
+panels:
+  - {{kind: cpr, volume: three_stenoses.mha, map: out/map.mha, lesions: out/lesions.json, caption: CPR}}
+  - {{kind: mpr, volume: three_stenoses.mha, map: out/map.mha, caption: MPR}}
+)"));
+  const auto f = run_cli("figure " + (dir / "fig.yaml") + " --data " + dir.path.string() + " -o " + (dir / "figs"));
+  INFO(f.output);
+  REQUIRE(f.exit_code == 0);
+  const render::Image fig = render::read_png(dir / "figs/fig.png");
+  REQUIRE(fig.width >= png.width + 8);
+  REQUIRE(fig.height >= png.height);
+  size_t differing = 0;
+  for (int y = 0; y < png.height; ++y)
+    for (int x = 0; x < png.width; ++x)
+      differing += !std::equal(png.pixel(x, y), png.pixel(x, y) + 3, fig.pixel(x + 8, y));
+  CHECK(differing == 0);
+  // A cpr panel without its lesions file is refused before anything renders.
+  write_file(dir / "bad.yaml", "panels:\n  - {kind: cpr, volume: three_stenoses.mha}\n");
+  const auto bad = run_cli("figure " + (dir / "bad.yaml") + " --data " + dir.path.string() + " -o " + (dir / "figs"));
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.output.find("panels[0].lesions: missing") != std::string::npos);
 }
 
 TEST_CASE("stenomap cpr: a missing lesions file or an unknown branch is one error line and no PNG", "[cpr][cli][bad-input]") {
