@@ -95,7 +95,7 @@ TEST_CASE("a figure is checked whole before the first panel renders") {
   std::string yaml = f.figure("panels:\n  - volume: volume.mha\n    tf: lumen.json\n  - kind: mpr\n");
   CHECK_THROWS_WITH(render_figure(yaml, f.dir / "out", f.run()), Catch::Contains("fig.yaml:4") && Catch::Contains("panels[1].volume"));
   yaml = f.figure("panels:\n  - volume: volume.mha\n    kind: vr\n");
-  CHECK_THROWS_WITH(render_figure(yaml, f.dir / "out", f.run()), Catch::Contains("expected render or mpr"));
+  CHECK_THROWS_WITH(render_figure(yaml, f.dir / "out", f.run()), Catch::Contains("expected render, mpr or cpr, found 'vr'"));
 }
 
 TEST_CASE("a figure panel with a missing volume or a bad strategy parameter names it") {
