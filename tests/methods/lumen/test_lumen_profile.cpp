@@ -226,3 +226,38 @@ TEST_CASE("files: CSV rows per lesion and per centreline point, a Slicer curve p
   CHECK(mk["markups"][0]["coordinateSystem"] == "LPS");
   CHECK(mk["markups"][0]["controlPoints"].size() == r.tree.branches[0].points.size());
 }
+
+TEST_CASE("a narrowing with no vessel after it is the vessel's end; a tail through tissue is not measured", "[lumen]") {
+  const LesionParams p = defaults().lesions;
+  Branch b;
+  const size_t n = 200;  // 50 mm at 0.25 mm
+  for (size_t k = 0; k < n; ++k) b.points.push_back({{0, 0, 0.25 * double(k)}, {0, 0, 1}, 1.5, 0.25 * double(k)});
+  auto profile = [&](double from_mm, double to_mm) {
+    BranchProfile pr;
+    pr.sections.resize(n);
+    for (auto& cs : pr.sections) cs.centre_hu = 400, cs.background_hu = -100;
+    pr.measurable.assign(n, 1);
+    pr.reference_mm.assign(n, 3.0);
+    pr.diameter_mm.assign(n, 3.0);
+    pr.lumen_area_mm2.assign(n, 7.07);
+    pr.degree.assign(n, 0.0);
+    pr.area_degree.assign(n, 0.0);
+    for (size_t k = 0; k < n; ++k)
+      if (b.points[k].arc_mm >= from_mm && b.points[k].arc_mm <= to_mm) pr.degree[k] = 0.7, pr.diameter_mm[k] = 0.9;
+    return pr;
+  };
+  CHECK(find_lesions(b, profile(20, 25), p).size() == 1);  // vessel on both sides: a lesion
+  CHECK(find_lesions(b, profile(45, 50), p).empty());      // the branch ends narrow: its end
+  CHECK(find_lesions(b, profile(0, 5), p).size() == 1);    // at the start: an ostial lesion, kept
+  // A path that leaves the vessel at 40 mm and runs on through tissue (contrast 40 HU):
+  // the tail is not measured, and a narrowing at the vessel's end is no lesion.
+  BranchProfile pr = profile(38, 41);
+  for (size_t k = 0; k < n; ++k)
+    if (b.points[k].arc_mm > 41) pr.sections[k].centre_hu = 60, pr.sections[k].background_hu = 20;
+  CHECK(find_lesions(b, pr, p).size() == 1);  // the noise in the tail passes for vessel
+  trim_distal_tail(b, pr, 250);
+  for (size_t k = 0; k < n; ++k)
+    if (b.points[k].arc_mm > 42) CHECK_FALSE(pr.measurable[k]);
+  CHECK(pr.measurable[100]);
+  CHECK(find_lesions(b, pr, p).empty());
+}
