@@ -43,6 +43,18 @@ find_package(Python3 COMPONENTS Interpreter)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# Sanitizer builds: `make test-asan` (ASan + UBSan, the whole ctest) and `make fuzz`
+# (clang, the libFuzzer harnesses of tests/fuzz with the same sanitizers).
+option(STENOMAP_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STENOMAP_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; implies STENOMAP_SANITIZE)" OFF)
+if(STENOMAP_SANITIZE OR STENOMAP_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(STENOMAP_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # The hot loops (Hessian, measures) use AVX2/FMA where the build machine has them.
 set(STENOMAP_SIMD_FLAGS "")
 if(EXISTS /proc/cpuinfo)
@@ -61,6 +73,14 @@ add_custom_target(stenomap_version_file
 
 include(cmake/layers.cmake)
 include(cmake/plugins.cmake)
+
+# The fuzz build (clang): Debian's ITK 5.2 headers accept GCC only (itk_compiler_detection.h:
+# "Unsupported compiler"), so it builds the ITK-free core and the harnesses alone.
+if(STENOMAP_FUZZ)
+  add_subdirectory(framework)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 # Each library folder appends its CLI-facing targets to the global property
 # STENOMAP_CLI_LIBS; the CLI (added last) links them all.

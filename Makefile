@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 STENOMAP = $(BUILD)/bin/stenomap
 
-.PHONY: all deps configure build test demo bench clean
+.PHONY: all deps configure build test demo bench clean fuzz test-asan
 
 all: build
 
@@ -30,6 +30,21 @@ bench: build
 	@$(STENOMAP) bench map --size 512x512x300 --json out/bench/map.json
 	@$(STENOMAP) bench render
 	@$(STENOMAP) --threads 2 bench texture --n 256
+
+# libFuzzer harnesses (tests/fuzz) under ASan + UBSan, FUZZ_SECONDS each (docs/reliability.md).
+FUZZ_SECONDS ?= 300
+fuzz:
+	@bash scripts/install-deps.sh fuzz
+	@CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTENOMAP_FUZZ=ON >/dev/null
+	@cmake --build build-fuzz -j $(JOBS)
+	@bash scripts/run-fuzzers.sh build-fuzz $(FUZZ_SECONDS)
+
+# The whole ctest in an ASan + UBSan build (slow: a full rebuild, then every test).
+test-asan: deps
+	@cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTENOMAP_SANITIZE=ON >/dev/null
+	@cmake --build build-asan -j $(JOBS)
+	@cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure -j $(JOBS) --timeout 3600
 
 clean:
 	rm -rf $(BUILD)

@@ -15,6 +15,8 @@ packages=(
   python3 python3-numpy python3-scipy python3-skimage python3-pandas
   slurm-wlm munge
 )
+# `make fuzz`: clang with libFuzzer (scripts/install-deps.sh fuzz).
+if [ "${1:-}" = fuzz ]; then packages+=(clang-14 libclang-rt-14-dev); fi
 
 missing=()
 for p in "${packages[@]}"; do

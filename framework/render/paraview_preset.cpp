@@ -32,11 +32,18 @@ void check_unit(double v, const std::string& key, const std::string& path) {
   if (v < 0 || v > 1) throw runtime_error(path, fmt::format("\"{}\": colour and opacity values must lie in [0, 1], found {}", key, v));
 }
 
+// A text field of a preset ("Name", "ColorSpace"): `fallback` when absent.
+std::string text_field(const json& preset, const std::string& key, const std::string& fallback, const std::string& path) {
+  if (!preset.contains(key)) return fallback;
+  if (!preset[key].is_string()) throw runtime_error(path, fmt::format("\"{}\": expected a string, found {}", key, preset[key].dump()));
+  return preset[key].get<std::string>();
+}
+
 TransferFunction1D from_json(const json& preset, const std::string& path) {
   if (!preset.is_object()) throw runtime_error(path, "expected a ParaView preset object with \"RGBPoints\"");
   TransferFunction1D tf;
-  tf.name = preset.value("Name", "");
-  std::string space = preset.value("ColorSpace", "RGB");
+  tf.name = text_field(preset, "Name", "", path);
+  std::string space = text_field(preset, "ColorSpace", "RGB", path);
   if (space != "RGB" && space != "Diverging" && space != "Lab" && space != "HSV")
     throw runtime_error(path, fmt::format("\"ColorSpace\": unknown colour space '{}'", space));
   auto rgb = numbers(preset, "RGBPoints", 4, path);
@@ -67,7 +74,7 @@ TransferFunction1D read_paraview_preset(const std::string& path, const std::stri
   if (doc.is_object()) doc = json::array({doc});
   if (!doc.is_array() || doc.empty()) throw runtime_error(path, "expected a JSON array of ParaView presets");
   for (const json& preset : doc)
-    if (name.empty() || (preset.is_object() && preset.value("Name", "") == name)) return from_json(preset, path);
+    if (name.empty() || (preset.is_object() && text_field(preset, "Name", "", path) == name)) return from_json(preset, path);
   throw runtime_error(path, fmt::format("no preset named '{}'", name));
 }
 

@@ -5,9 +5,13 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 
+#include "eval/segment_grades.h"
 #include "framework/io/image_io.h"
+#include "framework/render/paraview_preset.h"
+#include "framework/util/error.h"
 #include "tests/support.h"
 
 using namespace stenomap;
@@ -141,6 +145,40 @@ TEST_CASE("the memory preflight refuses at once, from the header, what the machi
   CHECK(tight.exit_code == 1);
   CHECK(tight.output.find("`stenomap map` needs about 64.0 kB (16x16x16 voxels x 16 bytes), 32.0 kB is available") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(t / "map2.mha"));
+}
+
+TEST_CASE("the fuzzers' findings stay fixed: each kept input is one clean error line", "[cli][errors][fuzz]") {
+  // tests/fuzz/regressions/<harness>/: inputs that once crashed or escaped as internal
+  // errors (docs/reliability.md), fed to the command that reads that kind of file.
+  const std::filesystem::path root = std::filesystem::path(STENOMAP_SOURCE_DIR) / "tests/fuzz/regressions";
+  size_t n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(root / "experiment")) {
+    ++n;
+    auto r = test::run_cli("validate " + e.path().string());
+    INFO(e.path() << ": " << r.output);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.rfind("stenomap: error: " + e.path().string() + ":", 0) == 0);
+    CHECK(r.output.find("internal") == std::string::npos);
+    CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+  }
+  CHECK(n >= 2);
+  // JSON inputs, through the readers the commands use.
+  auto replay = [&](const char* harness, const std::function<void(const std::string&)>& read) {
+    size_t count = 0;
+    for (const auto& e : std::filesystem::directory_iterator(root / harness)) {
+      ++count;
+      INFO(e.path());
+      try {
+        read(e.path().string());
+        FAIL("accepted");
+      } catch (const Error& err) {
+        CHECK(err.subject() == e.path().string());
+      }
+    }
+    CHECK(count >= 2);
+  };
+  replay("segment_grades", [](const std::string& p) { eval::read_segment_grades(p); });
+  replay("paraview_preset", [](const std::string& p) { render::read_paraview_preset(p); });
 }
 
 TEST_CASE("info reports geometry, pixel type, statistics and NaN count", "[cli]") {
