@@ -156,6 +156,11 @@ SweepSummary run_sweep(const Experiment& ex, const SweepBackend& backend, const 
       std::lock_guard lock(mutex);
       out << row.dump() << "\n";
       out.flush();  // a killed run loses at most the row being written
+      // A full disk: the rows before this one are on disk; --resume reruns from here.
+      if (!out)
+        throw runtime_error(jsonl, fmt::format("cannot write the row of {} {} (disk full?); the {} rows before it are kept, "
+                                               "--resume continues",
+                                               ds.name, p.id, rows.size()));
       rows.push_back(std::move(row));
       ++summary.rows_run;
     }

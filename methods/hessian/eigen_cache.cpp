@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "framework/util/atomic_file.h"
+#include "framework/util/error.h"
 
 namespace stenomap {
 
@@ -48,6 +49,7 @@ void save(const std::string& path, const EigenFields& f) {
     out.write(kMagic, 8);
     for (const Volume<float>* v : {&f.l1, &f.l2, &f.l3, &f.g})
       if (!v->empty()) out.write(reinterpret_cast<const char*>(v->data()), static_cast<std::streamsize>(v->voxels() * sizeof(float)));
+    if (!out.flush()) throw runtime_error(path, "cannot write the eigen-field cache (disk full?)");
   });
 }
 
@@ -76,7 +78,15 @@ std::shared_ptr<const EigenFields> EigenFieldCache::get(const Volume<float>& ima
   } else {
     *fields = compute_eigen_fields(image, opt, input);
     ++computations_;
-    if (!path.empty()) save(path, *fields);
+    if (!path.empty()) {
+      // The cache only saves time: a file that cannot be written (a full disk) is said
+      // once and left out (write_atomically removes its partial file), the run goes on.
+      try {
+        save(path, *fields);
+      } catch (const Error& e) {
+        fmt::print(stderr, "stenomap: warning: {}: {}; continuing without caching it\n", e.subject(), e.reason());
+      }
+    }
   }
   std::lock_guard lock(mutex_);
   return memory_.emplace(key, std::move(fields)).first->second;

@@ -84,6 +84,46 @@ TEST_CASE("an interrupted sweep resumes without recomputing or losing rows", "[s
   CHECK(rows_of(t / "cut") == full);
 }
 
+TEST_CASE("a full disk stops a sweep with one error line; the rows written are kept and --resume completes them",
+          "[sweep][cli]") {
+  test::TempDir t;
+  std::string experiment = kExperiment;
+  experiment.replace(experiment.find("[0.3, 0.35, 0.4]"), 16, "[0.3, 0.32, 0.34, 0.36, 0.38, 0.4, 0.42, 0.44]");
+  test::write_file(t / "exp.yaml", experiment);
+  REQUIRE(test::run_cli("--quiet sweep " + (t / "exp.yaml") + " -o " + (t / "full")).exit_code == 0);
+  const auto full = rows_of(t / "full");
+  REQUIRE(full.size() == 32);
+  // A 4 KB file size limit (SIGXFSZ ignored, so write() fails as on a full disk): the
+  // started-record fits, the 32 rows (~6.5 KB) do not.
+  auto r = test::run_command("ulimit -f 4; trap '' XFSZ; " + std::string(STENOMAP_BIN) + " --quiet sweep " + (t / "exp.yaml") +
+                             " -o " + (t / "cut"));
+  INFO(r.output);
+  CHECK(r.exit_code == 1);
+  CHECK(r.output.find("results.jsonl: cannot write the row of") != std::string::npos);
+  CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+  const auto kept = rows_of(t / "cut");  // a torn last row is dropped on reading
+  CHECK(kept.size() >= 10);
+  CHECK(kept.size() < 32);
+  CHECK_FALSE(std::filesystem::exists(t / "cut/summary.json"));
+  auto again = test::run_cli("--quiet sweep " + (t / "exp.yaml") + " -o " + (t / "cut") + " --resume");
+  INFO(again.output);
+  REQUIRE(again.exit_code == 0);
+  auto sorted = [](std::vector<nlohmann::json> v) {
+    std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.dump() < b.dump(); });
+    return v;
+  };
+  CHECK(sorted(rows_of(t / "cut")) == sorted(full));
+  // The eigen-field cache only saves time: a cache file that does not fit is said once a
+  // file and left out, and the sweep completes (64 KB limit; the fields are megabytes).
+  auto cached = test::run_command("ulimit -f 64; trap '' XFSZ; " + std::string(STENOMAP_BIN) + " --quiet sweep " +
+                                  (t / "exp.yaml") + " -o " + (t / "cached") + " --cache-dir " + (t / "cache"));
+  INFO(cached.output);
+  CHECK(cached.exit_code == 0);
+  CHECK(cached.output.find("continuing without caching it") != std::string::npos);
+  CHECK(sorted(rows_of(t / "cached")) == sorted(full));
+  for (const auto& e : std::filesystem::directory_iterator(t / "cache")) CHECK(e.path().extension() != ".eig");
+}
+
 TEST_CASE("merged shards give the rows and table of a single run", "[sweep][cli]") {
   test::TempDir t;
   test::write_file(t / "exp.yaml", kExperiment);
