@@ -39,7 +39,12 @@ find_package(ITK 5.2 REQUIRED COMPONENTS
 find_package(Catch2 2 REQUIRED)
 # Include paths and IO factory registration for the few ITK translation units.
 include(${ITK_USE_FILE})
-find_package(Python3 COMPONENTS Interpreter)
+# Debian's python3 (numpy, scipy, pandas; the peer tests and the Python module), not a
+# pyenv shim earlier on the PATH.
+if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter OPTIONAL_COMPONENTS Development.Module)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
@@ -91,6 +96,7 @@ add_subdirectory(eval)
 add_subdirectory(reports)
 add_subdirectory(viewer)
 add_subdirectory(app)
+add_subdirectory(python)
 
 enable_testing()
 add_subdirectory(tests)

@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 STENOMAP = $(BUILD)/bin/stenomap
 
-.PHONY: all deps configure build test demo bench clean fuzz test-asan
+.PHONY: all deps configure build test demo bench clean fuzz test-asan python
 
 all: build
 
@@ -30,6 +30,13 @@ bench: build
 	@$(STENOMAP) bench map --size 512x512x300 --json out/bench/map.json
 	@$(STENOMAP) bench render
 	@$(STENOMAP) --threads 2 bench texture --n 256
+
+# `import stenomap` for Debian's python3: builds the module (build/python/) and points a
+# .pth file in python3's site-packages at it.
+python: build
+	@site=$$(/usr/bin/python3 -c 'import site; print(site.getsitepackages()[0])') && mkdir -p "$$site" && \
+	  echo "$(abspath $(BUILD))/python" > "$$site/stenomap.pth" && \
+	  /usr/bin/python3 -c 'import stenomap; print("import stenomap:", stenomap.__file__)'
 
 # libFuzzer harnesses (tests/fuzz) under ASan + UBSan, FUZZ_SECONDS each (docs/reliability.md).
 FUZZ_SECONDS ?= 300

@@ -12,7 +12,8 @@ packages=(
   libglfw3-dev libimgui-dev xvfb  # `stenomap view` (GLFW window, Dear ImGui) and its tests under Xvfb
   zlib1g-dev libgdcm-tools
   libboost-dev  # Boost.Math (Student-t quantiles of the Welch test, methods/texture)
-  python3 python3-numpy python3-scipy python3-skimage python3-pandas
+  python3 python3-numpy python3-scipy python3-skimage python3-pandas python3-matplotlib
+  pybind11-dev python3-pybind11 python3-dev python3-pytest  # `import stenomap` (python/) and its tests
   slurm-wlm munge
 )
 # `make fuzz`: clang with libFuzzer (scripts/install-deps.sh fuzz).

@@ -1,0 +1,285 @@
+// `import stenomap`: the library for Python notebooks (docs/python.md). Images are
+// stenomap.Image: a float32 numpy array in (z, y, x) order with spacing, origin and
+// direction in the (x, y, z) order of ITK and the CLI. Parameters are checked against the
+// plugins' declarations, the same as `--set`; a bad one raises ValueError with the CLI's
+// message. Long work releases the GIL.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "eval/scorer.h"
+#include "framework/io/image_io.h"
+#include "framework/registry/registry.h"
+#include "framework/util/error.h"
+#include "methods/lumen/lesion_files.h"
+#include "methods/lumen/lumen_profile.h"
+#include "methods/measures/measure.h"
+#include "phantoms/phantom.h"
+
+namespace py = pybind11;
+using namespace stenomap;
+
+namespace {
+
+// stenomap::Error as Python's: usage -> ValueError, input or runtime -> RuntimeError;
+// the message is the CLI's line without "stenomap: error: ".
+template <class F>
+auto translated(F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const Error& e) {
+    const std::string message = e.subject() + ": " + e.reason();
+    if (e.kind() == ErrorKind::Usage) throw py::value_error(message);
+    throw std::runtime_error(message);
+  } catch (const ParamProblem& e) {
+    throw py::value_error(e.key + ": " + e.message);
+  }
+}
+
+struct Image {
+  Volume<float> volume;
+};
+
+std::array<double, 3> triple(const py::handle& h, const char* what) {
+  const auto v = h.cast<std::vector<double>>();
+  if (v.size() != 3) throw py::value_error(fmt::format("{}: expected 3 numbers (x, y, z), got {}", what, v.size()));
+  for (double x : v)
+    if (!std::isfinite(x)) throw py::value_error(fmt::format("{}: expected finite numbers", what));
+  return {v[0], v[1], v[2]};
+}
+
+// A 3-D numpy array (z, y, x) as a volume: float32 C-contiguous arrays are shared (no
+// copy); other float arrays and integer arrays whose values float32 holds exactly are
+// converted; anything else is a TypeError.
+Volume<float> volume_of(const py::array& a, const Geometry& frame) {
+  if (a.ndim() != 3)
+    throw py::value_error(fmt::format("expected a 3-D array in (z, y, x) order, got {} dimension{}", a.ndim(), a.ndim() == 1 ? "" : "s"));
+  Geometry g = frame;
+  g.size = {a.shape(2), a.shape(1), a.shape(0)};
+  if (g.voxels() == 0) throw py::value_error("expected a non-empty array");
+  const char kind = a.dtype().kind();
+  const auto itemsize = a.dtype().itemsize();
+  if (kind == 'f' && itemsize == 4 && (a.flags() & py::array::c_style)) {
+    auto* keep = new py::object(py::reinterpret_borrow<py::object>(a));
+    std::shared_ptr<void> owner(keep, [](void* p) {
+      py::gil_scoped_acquire gil;
+      delete static_cast<py::object*>(p);
+    });
+    return Volume<float>::view(g, static_cast<float*>(const_cast<void*>(a.data())), owner);
+  }
+  const bool small_int = (kind == 'i' || kind == 'u') && itemsize <= 2;
+  const bool wide_int = (kind == 'i' || kind == 'u') && itemsize > 2;
+  if (kind != 'f' && !small_int && !wide_int)
+    throw py::type_error(fmt::format("expected a float or integer array, got dtype {}", std::string(py::str(a.dtype()))));
+  auto f = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(a);
+  if (!f) throw py::type_error("cannot convert the array to float32");
+  Volume<float> v(g);
+  std::memcpy(v.data(), f.data(), v.voxels() * sizeof(float));
+  if (wide_int) {  // exact only up to 2^24
+    auto d = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
+    for (size_t i = 0; i < v.voxels(); ++i)
+      if (double(v[i]) != d.data()[i])
+        throw py::type_error(fmt::format("the {} array holds values float32 cannot hold exactly (e.g. {}); convert it first",
+                                         std::string(py::str(a.dtype())), d.data()[i]));
+  }
+  return v;
+}
+
+// The volume's voxels as a numpy array (z, y, x) that shares its memory.
+py::array array_of(const Volume<float>& v) {
+  auto* keep = new Volume<float>(v);  // shares the voxels
+  py::capsule owner(keep, [](void* p) { delete static_cast<Volume<float>*>(p); });
+  const auto& s = v.geometry().size;
+  return py::array_t<float>({s[2], s[1], s[0]},
+                            {ssize_t(sizeof(float) * s[0] * s[1]), ssize_t(sizeof(float) * s[0]), ssize_t(sizeof(float))},
+                            const_cast<float*>(v.data()), owner);
+}
+
+template <class T>
+Image image_of(const Volume<T>& v) {
+  Image out{Volume<float>(v.geometry())};
+  std::copy(v.begin(), v.end(), out.volume.begin());
+  return out;
+}
+
+// kwargs as the "key=value" assignments of --set, checked by the declaration.
+std::vector<std::string> assignments(const py::kwargs& kw) {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : kw) {
+    std::string text;
+    if (py::isinstance<py::bool_>(v)) text = v.cast<bool>() ? "true" : "false";
+    else if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {
+      for (const auto& e : v) text += (text.empty() ? "" : ",") + std::string(py::str(e));
+    } else text = py::str(v);
+    out.push_back(std::string(py::str(k)) + "=" + text);
+  }
+  return out;
+}
+
+ParamSet resolved(PluginKind kind, const std::string& name, const py::kwargs& kw) {
+  return translated([&] {
+    ParamSet p(Registry::instance().get(kind, name).params);
+    for (const auto& a : assignments(kw)) p.apply_assignment(a);
+    return p;
+  });
+}
+
+py::object json_to_python(const nlohmann::json& j) {
+  return py::module_::import("json").attr("loads")(j.dump());
+}
+
+py::list plugin_list(PluginKind kind) {
+  py::list out;
+  for (const PluginInfo* info : Registry::instance().list(kind)) {
+    py::list params;
+    for (const ParamSpec& s : info->params) {
+      py::dict d;
+      d["name"] = s.name;
+      d["default"] = json_to_python(param_to_json(s.default_value));
+      d["min"] = s.min ? py::cast(*s.min) : py::none();
+      d["max"] = s.max ? py::cast(*s.max) : py::none();
+      d["unit"] = s.unit;
+      d["doc"] = s.doc;
+      if (!s.choices.empty()) d["choices"] = s.choices;
+      params.append(d);
+    }
+    py::dict d;
+    d["name"] = info->name;
+    d["doc"] = info->doc;
+    d["params"] = params;
+    out.append(d);
+  }
+  return out;
+}
+
+Image run_measure(const std::string& name, const Image& image, const py::kwargs& kw) {
+  const ParamSet p = resolved(PluginKind::Measure, name, kw);
+  return translated([&] {
+    require_finite(image.volume, "the image");
+    py::gil_scoped_release nogil;
+    MeasureContext ctx;
+    return Image{make_measure(name, p)->run(image.volume, ctx)};
+  });
+}
+
+}  // namespace
+
+PYBIND11_MODULE(stenomap, m) {
+  m.doc() = "stenomap: stenosis maps, the lumen-profile lesion detector, phantoms and scores (docs/python.md)";
+
+  py::class_<Image>(m, "Image", py::buffer_protocol(),
+                    "A volume: `array` is float32 in (z, y, x) order; spacing, origin (mm) and direction (3x3, "
+                    "columns the x, y, z axes) follow ITK and the CLI in (x, y, z) order")
+      .def(py::init([](const py::array& array, const py::object& spacing, const py::object& origin, const py::object& direction) {
+             Geometry g;
+             if (!spacing.is_none()) g.spacing = triple(spacing, "spacing");
+             for (double s : g.spacing)
+               if (!(s > 0)) throw py::value_error("spacing: expected numbers > 0 (mm)");
+             if (!origin.is_none()) g.origin = triple(origin, "origin");
+             if (!direction.is_none()) {
+               auto d = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(direction);
+               if (!d || d.ndim() != 2 || d.shape(0) != 3 || d.shape(1) != 3)
+                 throw py::value_error("direction: expected a 3x3 matrix");
+               for (int i = 0; i < 9; ++i) g.direction[i] = d.data()[i];
+             }
+             return Image{volume_of(array, g)};
+           }),
+           py::arg("array"), py::arg("spacing") = py::none(), py::arg("origin") = py::none(), py::arg("direction") = py::none())
+      .def_property_readonly("array", [](const Image& i) { return array_of(i.volume); }, "the voxels, (z, y, x), sharing memory")
+      .def("__array__", [](const Image& i, const py::object&) { return array_of(i.volume); }, py::arg("dtype") = py::none())
+      .def_property_readonly("shape", [](const Image& i) {
+        const auto& s = i.volume.geometry().size;
+        return py::make_tuple(s[2], s[1], s[0]);
+      })
+      .def_property_readonly("spacing", [](const Image& i) { return i.volume.geometry().spacing; })
+      .def_property_readonly("origin", [](const Image& i) { return i.volume.geometry().origin; })
+      .def_property_readonly("direction", [](const Image& i) {
+        const auto& d = i.volume.geometry().direction;
+        py::array_t<double> out({3, 3});
+        std::copy(d.begin(), d.end(), out.mutable_data());
+        return out;
+      })
+      .def("__repr__", [](const Image& i) { return "<stenomap.Image " + i.volume.geometry().describe() + ">"; });
+
+  m.def("read", [](const std::string& path) { return translated([&] { return Image{read_volume<float>(path)}; }); },
+        py::arg("path"), "Read .mha, .mhd, .nrrd, .nhdr, .nii, .nii.gz or a DICOM folder (HU for CT)");
+  m.def("write", [](const Image& image, const std::string& path, bool compress) {
+          translated([&] {
+            WriteOptions o;
+            o.compress = compress;
+            write_volume(image.volume, path, o);
+            return 0;
+          });
+        },
+        py::arg("image"), py::arg("path"), py::arg("compress") = true, "Write .mha, .nrrd, .nii or .nii.gz (atomically)");
+
+  m.def("measures", [] { return plugin_list(PluginKind::Measure); },
+        "The measure plugins with their declared parameters (as `stenomap list measures`)");
+  m.def("phantoms", [] { return plugin_list(PluginKind::Phantom); }, "The built-in phantoms and suites");
+  m.def("measure", &run_measure, py::arg("name"), py::arg("image"),
+        "Run a measure plugin; keyword arguments are its declared parameters (checked as --set is)");
+  m.def("stenosis_map",
+        [](const Image& image, const std::string& measure, const py::kwargs& kw) {
+          if (measure != "lumen_profile" && measure != "stenosis_map" && measure != "stenosis_map_published")
+            throw py::value_error("measure: expected lumen_profile, stenosis_map or stenosis_map_published, as `stenomap map`");
+          return run_measure(measure, image, kw);
+        },
+        py::arg("image"), py::arg("measure") = "lumen_profile", "The stenosis map of `stenomap map` (default: lumen_profile)");
+  m.def("lesions",
+        [](const Image& image, const py::kwargs& kw) {
+          const LumenProfileParams p = translated([&] { return LumenProfileParams::from(resolved(PluginKind::Measure, "lumen_profile", kw)); });
+          const nlohmann::json doc = translated([&] {
+            py::gil_scoped_release nogil;
+            return lesions_document(detect_lesions(image.volume, p));
+          });
+          return json_to_python(doc);
+        },
+        py::arg("image"),
+        "The lumen-profile detector's lesions.json as a dict: lesions (list of dicts), branches, notes, psf_sigma_mm");
+  m.def("phantom",
+        [](const std::string& name, uint64_t seed, const py::kwargs& kw) {
+          const std::vector<std::string> sets_of = assignments(kw);  // with the GIL
+          const auto sets = translated([&] {
+            py::gil_scoped_release nogil;
+            return generate_phantoms(name, seed, sets_of);
+          });
+          py::list out;
+          for (const PhantomDataset& d : sets) {
+            py::dict item;
+            item["name"] = d.name;
+            item["ct"] = Image{d.image};
+            item["truth"] = image_of(d.truth);
+            item["vessel"] = image_of(d.vessel);
+            item["segments"] = image_of(d.segments);
+            item["meta"] = json_to_python(d.meta);
+            out.append(item);
+          }
+          return out;
+        },
+        py::arg("name"), py::arg("seed") = 1,
+        "Phantom datasets (a built-in, a suite or a spec YAML) as dicts of name, ct, truth, vessel, segments, meta");
+  m.def("score",
+        [](const Image& map, const Image& truth, const py::kwargs& kw) {
+          const ParamSet p = resolved(PluginKind::Scorer, "regions", kw);
+          return json_to_python(translated([&] {
+            Volume<uint8_t> labels(truth.volume.geometry());
+            for (size_t i = 0; i < labels.voxels(); ++i) {
+              const float v = truth.volume[i];
+              if (!(v >= 0 && v <= 255 && v == std::floor(v)))
+                throw usage_error("truth", "expected region labels 0..255");
+              labels[i] = static_cast<uint8_t>(v);
+            }
+            const auto scorer = Registry::instance().factory<eval::ScorerFactory>(PluginKind::Scorer, "regions")(p);
+            eval::ScoreInput in;
+            in.map = &map.volume;
+            in.truth = &labels;
+            return scorer->score(in).metrics;
+          }));
+        },
+        py::arg("map"), py::arg("truth"), "E_FP and E_FN of a [0,1] map against truth regions (the `regions` scorer, eq. 3.15)");
+}

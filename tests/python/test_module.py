@@ -1,0 +1,124 @@
+"""`import stenomap` against the CLI on the same input (python/stenomap_module.cpp).
+
+Run by ctest (tests/python/CMakeLists.txt) with PYTHONPATH at build/python and
+STENOMAP_BIN the CLI binary.
+"""
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import stenomap
+
+BIN = os.environ["STENOMAP_BIN"]
+
+
+def cli(*args):
+    r = subprocess.run([BIN, "--quiet", *args], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    return r
+
+
+@pytest.fixture(scope="module")
+def phantom_dir(tmp_path_factory):
+    d = tmp_path_factory.mktemp("phantom")
+    cli("phantom", "three_stenoses", "-o", str(d), "--set", "length_mm=30", "--set", "background_hu=-100")
+    return d
+
+
+def test_phantom_equals_the_cli_files(phantom_dir):
+    [d] = stenomap.phantom("three_stenoses", 1, length_mm=30, background_hu=-100)
+    on_disk = stenomap.read(str(phantom_dir / "three_stenoses.mha"))
+    assert np.array_equal(d["ct"].array, on_disk.array)
+    assert d["ct"].spacing == on_disk.spacing and d["ct"].origin == on_disk.origin
+    assert d["meta"]["name"] == json.load(open(phantom_dir / "three_stenoses.json"))["name"]
+
+
+@pytest.mark.parametrize("measure", ["lumen_profile", "stenosis_map"])
+def test_map_voxels_equal_stenomap_map(phantom_dir, tmp_path, measure):
+    ct = stenomap.read(str(phantom_dir / "three_stenoses.mha"))
+    cli("map", str(phantom_dir / "three_stenoses.mha"), "--measure", measure, "-o", str(tmp_path / "map.mha"))
+    ours = stenomap.stenosis_map(ct, measure=measure)
+    assert np.array_equal(ours.array, stenomap.read(str(tmp_path / "map.mha")).array)
+
+
+def test_score_fields_equal_stenomap_score(phantom_dir, tmp_path):
+    ct = stenomap.read(str(phantom_dir / "three_stenoses.mha"))
+    truth = stenomap.read(str(phantom_dir / "three_stenoses.truth.mha"))
+    m = stenomap.stenosis_map(ct)
+    stenomap.write(m, str(tmp_path / "map.mha"))
+    cli("score", str(tmp_path / "map.mha"), "--truth", str(phantom_dir / "three_stenoses.truth.mha"),
+        "--threshold", "0.45", "--json", str(tmp_path / "score.json"))
+    theirs = json.load(open(tmp_path / "score.json"))
+    ours = stenomap.score(m, truth, threshold=0.45)
+    for key in ("threshold", "E_FP", "E_FN", "detected_count", "truth_count", "truth_detected"):
+        assert ours[key] == theirs[key], key
+
+
+def test_lesions_equal_stenomap_lesions(phantom_dir, tmp_path):
+    ct = stenomap.read(str(phantom_dir / "three_stenoses.mha"))
+    cli("lesions", str(phantom_dir / "three_stenoses.mha"), "-o", str(tmp_path / "lesions.json"))
+    theirs = json.load(open(tmp_path / "lesions.json"))
+    ours = stenomap.lesions(ct)
+    assert len(ours["lesions"]) == len(theirs["lesions"]) == 3
+    for a, b in zip(ours["lesions"], theirs["lesions"]):
+        assert a["degree_percent"] == pytest.approx(b["degree_percent"], abs=1e-9)
+        assert a["centre_mm"] == pytest.approx(b["centre_mm"], abs=1e-9)
+    assert ours["psf_sigma_mm"] == pytest.approx(theirs["psf_sigma_mm"])
+
+
+def test_geometry_round_trips_and_arrays_are_shared(tmp_path):
+    a = np.arange(4 * 5 * 6, dtype=np.float32).reshape(4, 5, 6)  # (z, y, x)
+    direction = np.array([[0, 1, 0], [1, 0, 0], [0, 0, -1]], dtype=float)
+    im = stenomap.Image(a, spacing=(0.5, 0.6, 0.7), origin=(1, 2, 3), direction=direction)
+    assert im.shape == (4, 5, 6)
+    a[0, 0, 0] = 99  # float32 C-contiguous: no copy
+    assert im.array[0, 0, 0] == 99
+    for ext in (".mha", ".nrrd", ".nii.gz"):
+        stenomap.write(im, str(tmp_path / ("x" + ext)))
+        back = stenomap.read(str(tmp_path / ("x" + ext)))
+        assert np.array_equal(back.array, im.array)
+        assert back.spacing == pytest.approx([0.5, 0.6, 0.7])
+        assert back.origin == pytest.approx([1, 2, 3])
+        assert np.allclose(back.direction, direction)
+    # Lossless conversions: int16 and uint8 arrays, and non-contiguous ones (copied).
+    assert np.array_equal(stenomap.Image(np.ones((2, 3, 4), np.int16)).array, np.ones((2, 3, 4)))
+    assert np.array_equal(stenomap.Image(a[:, :, ::2]).array, a[:, :, ::2])
+    assert np.asarray(im).shape == (4, 5, 6)
+
+
+def test_bad_input_raises_the_cli_message():
+    ct = stenomap.Image(np.full((8, 8, 8), -100, np.float32))
+    with pytest.raises(ValueError, match="expected a 3-D array"):
+        stenomap.Image(np.zeros((4, 4), np.float32))
+    with pytest.raises(TypeError, match="dtype complex64"):
+        stenomap.Image(np.zeros((2, 2, 2), np.complex64))
+    with pytest.raises(TypeError, match="cannot hold exactly"):
+        stenomap.Image(np.full((2, 2, 2), 2**25 + 1, np.int64))
+    with pytest.raises(ValueError, match="spacing"):
+        stenomap.Image(np.zeros((2, 2, 2), np.float32), spacing=(1, 0, 1))
+    with pytest.raises(ValueError, match=r"T_blob: value -1 is out of range"):
+        stenomap.measure("stenosis_map", ct, T_blob=-1)
+    with pytest.raises(ValueError, match="unknown parameter"):
+        stenomap.measure("stenosis_map", ct, T_blb=0.3)
+    with pytest.raises(ValueError, match=r"stenosis_mapp: unknown measure plugin \(did you mean 'stenosis_map'\?\)"):
+        stenomap.measure("stenosis_mapp", ct)
+    with pytest.raises(RuntimeError, match="no such file"):
+        stenomap.read("/nonexistent/ct.mha")
+    nan = np.zeros((4, 4, 4), np.float32)
+    nan[1, 1, 1] = np.nan
+    with pytest.raises(RuntimeError, match="NaN"):
+        stenomap.stenosis_map(stenomap.Image(nan))
+    # A volume with no vessel: an empty lesion list and a note, not an error.
+    out = stenomap.lesions(ct)
+    assert out["lesions"] == [] and out["notes"]
+
+
+def test_measures_list_the_declared_parameters():
+    by_name = {m["name"]: m for m in stenomap.measures()}
+    lp = {p["name"]: p for p in by_name["lumen_profile"]["params"]}
+    assert lp["T_constrict"]["default"] == 0.45
+    assert lp["T_constrict"]["min"] == 0 and lp["T_constrict"]["max"] == 1
+    assert "psf_sigma_mm" in lp and lp["psf_sigma_mm"]["unit"] == "mm"
