@@ -14,6 +14,10 @@
 
 #include "eval/scorer.h"
 #include "framework/io/image_io.h"
+#include "framework/render/camera.h"
+#include "framework/render/classification.h"
+#include "framework/render/paraview_preset.h"
+#include "framework/render/renderer.h"
 #include "framework/registry/registry.h"
 #include "framework/util/error.h"
 #include "methods/lumen/lesion_files.h"
@@ -263,6 +267,50 @@ PYBIND11_MODULE(stenomap, m) {
         },
         py::arg("name"), py::arg("seed") = 1,
         "Phantom datasets (a built-in, a suite or a spec YAML) as dicts of name, ct, truth, vessel, segments, meta");
+  m.def("render",
+        [](const Image& image, const std::string& tf, const py::object& map, const std::string& strategy,
+           const py::object& camera, std::pair<int, int> size, const std::string& backend, const py::kwargs& kw) {
+          if (size.first < 8 || size.second < 8 || size.first > 8192 || size.second > 8192)
+            throw py::value_error("size: expected a width and height between 8 and 8192 pixels");
+          const std::vector<std::string> sets = assignments(kw);
+          std::optional<std::array<double, 3>> cam;
+          if (!camera.is_none()) cam = triple(camera, "camera (azimuth, elevation, zoom)");
+          render::Image rgb = translated([&] {
+            render::RenderScene scene;
+            scene.tf = render::read_paraview_preset(tf);
+            scene.intensity = image.volume;
+            render::ClassificationInputs inputs;
+            if (!map.is_none()) {
+              const Image& stenosis = map.cast<const Image&>();
+              if (!stenosis.volume.geometry().same_grid(image.volume.geometry()))
+                throw usage_error("map", "expected a map on the volume's grid");
+              inputs.stenosis_map = stenosis.volume;
+            }
+            scene.strategy = render::make_strategy(strategy, sets, inputs);
+            render::ViewSettings view;
+            view.width = size.first, view.height = size.second;
+            if (cam) {
+              view.camera.azimuth_deg = (*cam)[0], view.camera.elevation_deg = (*cam)[1], view.camera.zoom = (*cam)[2];
+            } else {  // as `stenomap render` without --camera: anterior, the volume filling the frame
+              view.camera.zoom = render::fill_zoom(view.camera, image.volume.geometry(), view.width, view.height);
+            }
+            py::gil_scoped_release nogil;
+            auto renderer = render::make_renderer(render::parse_backend(backend));
+            renderer->load(scene);
+            return renderer->render(view);
+          });
+          py::array_t<uint8_t> out({rgb.height, rgb.width, 4});
+          uint8_t* o = out.mutable_data();
+          for (size_t i = 0; i < size_t(rgb.width) * rgb.height; ++i) {
+            std::copy_n(&rgb.rgb[3 * i], 3, o + 4 * i);
+            o[4 * i + 3] = 255;
+          }
+          return out;
+        },
+        py::arg("image"), py::arg("tf"), py::arg("map") = py::none(), py::arg("strategy") = "tf1d",
+        py::arg("camera") = py::none(), py::arg("size") = std::pair<int, int>{512, 512}, py::arg("backend") = "cpu",
+        "Ray-cast image as `stenomap render` makes it: an (height, width, 4) uint8 RGBA array for matplotlib's imshow; "
+        "tf: a ParaView preset; keyword arguments are the strategy's declared parameters");
   m.def("score",
         [](const Image& map, const Image& truth, const py::kwargs& kw) {
           const ParamSet p = resolved(PluginKind::Scorer, "regions", kw);

@@ -122,3 +122,25 @@ def test_measures_list_the_declared_parameters():
     assert lp["T_constrict"]["default"] == 0.45
     assert lp["T_constrict"]["min"] == 0 and lp["T_constrict"]["max"] == 1
     assert "psf_sigma_mm" in lp and lp["psf_sigma_mm"]["unit"] == "mm"
+
+
+def test_render_equals_stenomap_render(phantom_dir, tmp_path):
+    import matplotlib.image
+
+    ct = stenomap.read(str(phantom_dir / "three_stenoses.mha"))
+    m = stenomap.stenosis_map(ct)
+    stenomap.write(m, str(tmp_path / "map.mha"))
+    preset = os.path.join(os.path.dirname(__file__), "..", "..", "experiments", "tf", "ccta_coronary.json")
+    cli("render", str(phantom_dir / "three_stenoses.mha"), "--tf", preset, "--map", str(tmp_path / "map.mha"),
+        "--strategy", "stenosis", "--size", "160x120", "--backend", "cpu", "--set", "t_constrict=0.45",
+        "-o", str(tmp_path / "r.png"))
+    theirs = np.round(matplotlib.image.imread(str(tmp_path / "r.png"))[..., :3] * 255).astype(np.uint8)
+    ours = stenomap.render(ct, preset, map=m, strategy="stenosis", size=(160, 120), t_constrict=0.45)
+    assert ours.shape == (120, 160, 4) and ours.dtype == np.uint8
+    assert np.array_equal(ours[..., :3], theirs)
+    assert (ours[..., 3] == 255).all()
+    assert (ours[..., 2] > 200).sum() > 0  # the constriction colour (blue) shows
+    with pytest.raises(ValueError, match="size"):
+        stenomap.render(ct, preset, size=(4, 4))
+    with pytest.raises(RuntimeError, match="no such file"):
+        stenomap.render(ct, "/nonexistent.json")
