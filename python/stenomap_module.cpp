@@ -12,7 +12,9 @@
 #include <cmath>
 #include <cstring>
 
+#include "app/sweep_backend.h"
 #include "eval/scorer.h"
+#include "framework/config/experiment.h"
 #include "framework/io/image_io.h"
 #include "framework/render/camera.h"
 #include "framework/render/classification.h"
@@ -311,6 +313,27 @@ PYBIND11_MODULE(stenomap, m) {
         py::arg("camera") = py::none(), py::arg("size") = std::pair<int, int>{512, 512}, py::arg("backend") = "cpu",
         "Ray-cast image as `stenomap render` makes it: an (height, width, 4) uint8 RGBA array for matplotlib's imshow; "
         "tf: a ParaView preset; keyword arguments are the strategy's declared parameters");
+  m.def("sweep",
+        [](const py::object& experiment, const std::string& out_dir, bool resume, int jobs) {
+          // A YAML path, or a dict (JSON is YAML) checked as the file would be.
+          const bool is_path = py::isinstance<py::str>(experiment);
+          const std::string text = is_path ? std::string() : std::string(py::str(py::module_::import("json").attr("dumps")(experiment)));
+          const std::string path = is_path ? experiment.cast<std::string>() : std::string();
+          translated([&] {
+            const Experiment ex = is_path ? load_experiment(path) : parse_experiment(text, "the experiment dict");
+            SweepOptions opt;
+            opt.out_dir = out_dir;
+            opt.resume = resume;
+            opt.jobs = size_t(std::max(1, jobs));
+            py::gil_scoped_release nogil;
+            cli::run_experiment(ex, opt);
+            return 0;
+          });
+          return py::module_::import("pandas").attr("read_csv")(out_dir + "/results.csv");
+        },
+        py::arg("experiment"), py::arg("out_dir"), py::arg("resume") = false, py::arg("jobs") = 1,
+        "Run an experiment (a YAML path or a dict of the same schema, docs/configs.md) into out_dir, as `stenomap "
+        "sweep`; returns results.csv as a pandas DataFrame");
   m.def("score",
         [](const Image& map, const Image& truth, const py::kwargs& kw) {
           const ParamSet p = resolved(PluginKind::Scorer, "regions", kw);

@@ -144,3 +144,29 @@ def test_render_equals_stenomap_render(phantom_dir, tmp_path):
         stenomap.render(ct, preset, size=(4, 4))
     with pytest.raises(RuntimeError, match="no such file"):
         stenomap.render(ct, "/nonexistent.json")
+
+
+EXPERIMENT = {
+    "name": "python_sweep",
+    "datasets": [{"phantom": "three_stenoses"}],
+    "pipeline": {"measure": "stenosis_map"},
+    "scoring": {"scorer": "regions"},
+    "sweep": {"axes": [{"param": "T_blob", "values": [0.3, 0.4]}, {"param": "scoring.threshold", "values": [0.2, 0.3]}]},
+    "outputs": {"table": {"column": "T_blob", "rows": ["E_FP", "E_FN"]}},
+}
+
+
+def test_sweep_returns_the_results_of_stenomap_sweep(tmp_path):
+    import pandas
+
+    (tmp_path / "exp.yaml").write_text(json.dumps(EXPERIMENT))  # JSON is YAML
+    cli("sweep", str(tmp_path / "exp.yaml"), "-o", str(tmp_path / "cli"))
+    ours = stenomap.sweep(EXPERIMENT, str(tmp_path / "py"))
+    assert isinstance(ours, pandas.DataFrame) and len(ours) == 4
+    theirs = pandas.read_csv(tmp_path / "cli" / "results.csv")
+    pandas.testing.assert_frame_equal(ours, theirs)
+    from_path = stenomap.sweep(str(tmp_path / "exp.yaml"), str(tmp_path / "py2"))
+    pandas.testing.assert_frame_equal(from_path, theirs)
+    bad = dict(EXPERIMENT, pipline={})
+    with pytest.raises(ValueError, match="unknown key 'pipline'"):
+        stenomap.sweep(bad, str(tmp_path / "bad"))
