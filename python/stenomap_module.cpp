@@ -25,6 +25,7 @@
 #include "methods/lumen/lesion_files.h"
 #include "methods/lumen/lumen_profile.h"
 #include "methods/measures/measure.h"
+#include "methods/texture/features.h"
 #include "phantoms/phantom.h"
 
 namespace py = pybind11;
@@ -334,6 +335,34 @@ PYBIND11_MODULE(stenomap, m) {
         py::arg("experiment"), py::arg("out_dir"), py::arg("resume") = false, py::arg("jobs") = 1,
         "Run an experiment (a YAML path or a dict of the same schema, docs/configs.md) into out_dir, as `stenomap "
         "sweep`; returns results.csv as a pandas DataFrame");
+  m.def("texture",
+        [](const Image& image, const Image& mask, const std::string& aggregation, const std::string& discretisation, int bins,
+           double bin_width) {
+          return translated([&] {
+            texture::Discretisation d;
+            d.mode = texture::discretisation_mode_from_string(discretisation);
+            d.bins = bins;
+            d.bin_width = bin_width;
+            const texture::Aggregation agg = texture::aggregation_from_string(aggregation);
+            if (!mask.volume.geometry().same_grid(image.volume.geometry()))
+              throw usage_error("mask", "expected a mask on the image's grid");
+            Volume<uint8_t> roi(mask.volume.geometry());
+            for (size_t i = 0; i < roi.voxels(); ++i) roi[i] = mask.volume[i] != 0;
+            texture::TextureFeatures f;
+            {
+              py::gil_scoped_release nogil;
+              f = texture::roi_texture(image.volume, roi, d, agg);
+            }
+            py::dict out;
+            const auto values = texture::as_array(f);
+            for (size_t k = 0; k < values.size(); ++k) out[py::str(texture::texture_feature_names()[k])] = values[k];
+            return out;
+          });
+        },
+        py::arg("image"), py::arg("mask"), py::arg("aggregation") = "averaged", py::arg("discretisation") = "none",
+        py::arg("bins") = 16, py::arg("bin_width") = 1.0,
+        "Whole-ROI GLCM texture features of `stenomap texture` (13 directions, symmetric): energy, contrast, "
+        "correlation, homogeneity, entropy, idm");
   m.def("score",
         [](const Image& map, const Image& truth, const py::kwargs& kw) {
           const ParamSet p = resolved(PluginKind::Scorer, "regions", kw);

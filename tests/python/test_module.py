@@ -170,3 +170,17 @@ def test_sweep_returns_the_results_of_stenomap_sweep(tmp_path):
     bad = dict(EXPERIMENT, pipline={})
     with pytest.raises(ValueError, match="unknown key 'pipline'"):
         stenomap.sweep(bad, str(tmp_path / "bad"))
+
+
+def test_texture_equals_the_ibsi_reference():
+    data = os.path.join(os.path.dirname(__file__), "..", "data", "ibsi_phantom")
+    image, mask = stenomap.read(os.path.join(data, "Phantom.nrrd")), stenomap.read(os.path.join(data, "Phantom-label.nrrd"))
+    averaged = stenomap.texture(image, mask)
+    merged = stenomap.texture(image, mask, aggregation="merged")
+    # IBSI reference values, 3D averaged (ITBB) and merged (IAZD) (tests/data/ibsi_phantom/README.md)
+    for f, a, m in (("energy", 0.303, 0.291), ("contrast", 5.32, 5.12), ("correlation", 0.157, 0.183),
+                    ("homogeneity", 0.677, 0.688), ("idm", 0.618, 0.631), ("entropy", 2.40, 2.57)):
+        assert averaged[f] == pytest.approx(a, abs=0.006), f
+        assert merged[f] == pytest.approx(m, abs=0.006), f
+    with pytest.raises(ValueError, match="aggregation|averaged"):
+        stenomap.texture(image, mask, aggregation="mean")
