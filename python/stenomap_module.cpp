@@ -22,6 +22,7 @@
 #include "framework/render/renderer.h"
 #include "framework/registry/registry.h"
 #include "framework/util/error.h"
+#include "framework/util/progress.h"
 #include "methods/lumen/lesion_files.h"
 #include "methods/lumen/lumen_profile.h"
 #include "methods/measures/measure.h"
@@ -242,12 +243,23 @@ PYBIND11_MODULE(stenomap, m) {
           const LumenProfileParams p = translated([&] { return LumenProfileParams::from(resolved(PluginKind::Measure, "lumen_profile", kw)); });
           const nlohmann::json doc = translated([&] {
             py::gil_scoped_release nogil;
-            return lesions_document(detect_lesions(image.volume, p));
+            const LumenProfileResult r = detect_lesions(image.volume, p);
+            nlohmann::json d = lesions_document(r);
+            // The centrelines (as the .centrelines.csv holds them): per branch its points.
+            nlohmann::json lines = nlohmann::json::array();
+            for (const Branch& b : r.tree.branches) {
+              nlohmann::json points = nlohmann::json::array(), radius = nlohmann::json::array(), arc = nlohmann::json::array();
+              for (const auto& pt : b.points) points.push_back(pt.position_mm), radius.push_back(pt.radius_mm), arc.push_back(pt.arc_mm);
+              lines.push_back({{"branch", b.id}, {"parent", b.parent}, {"points_mm", points}, {"radius_mm", radius}, {"arc_mm", arc}});
+            }
+            d["centrelines"] = lines;
+            return d;
           });
           return json_to_python(doc);
         },
         py::arg("image"),
-        "The lumen-profile detector's lesions.json as a dict: lesions (list of dicts), branches, notes, psf_sigma_mm");
+        "The lumen-profile detector's lesions.json as a dict: lesions (list of dicts), branches, notes, psf_sigma_mm, and "
+        "centrelines (per branch: points_mm, radius_mm, arc_mm; patient frame)");
   m.def("phantom",
         [](const std::string& name, uint64_t seed, const py::kwargs& kw) {
           const std::vector<std::string> sets_of = assignments(kw);  // with the GIL
@@ -315,11 +327,32 @@ PYBIND11_MODULE(stenomap, m) {
         "Ray-cast image as `stenomap render` makes it: an (height, width, 4) uint8 RGBA array for matplotlib's imshow; "
         "tf: a ParaView preset; keyword arguments are the strategy's declared parameters");
   m.def("sweep",
-        [](const py::object& experiment, const std::string& out_dir, bool resume, int jobs) {
+        [](const py::object& experiment, const std::string& out_dir, bool resume, int jobs, const py::object& progress) {
           // A YAML path, or a dict (JSON is YAML) checked as the file would be.
           const bool is_path = py::isinstance<py::str>(experiment);
           const std::string text = is_path ? std::string() : std::string(py::str(py::module_::import("json").attr("dumps")(experiment)));
           const std::string path = is_path ? experiment.cast<std::string>() : std::string();
+          // progress(label, done, total), called with the GIL from the sweep's threads; an
+          // exception it raises is reported as unraisable and the sweep goes on.
+          struct SinkGuard {
+            ~SinkGuard() { Progress::set_sink({}); }
+          } guard;
+          if (!progress.is_none()) {
+            if (!PyCallable_Check(progress.ptr())) throw py::type_error("progress: expected a callable(label, done, total)");
+            // Held by a shared_ptr: the sink is copied on other threads without the GIL.
+            std::shared_ptr<py::object> callback(new py::object(progress), [](py::object* p) {
+              py::gil_scoped_acquire gil;
+              delete p;
+            });
+            Progress::set_sink([callback](const std::string& label, int64_t done, int64_t total) {
+              py::gil_scoped_acquire gil;
+              try {
+                (*callback)(label, done, total);
+              } catch (py::error_already_set& e) {
+                e.discard_as_unraisable("stenomap.sweep progress callback");
+              }
+            });
+          }
           translated([&] {
             const Experiment ex = is_path ? load_experiment(path) : parse_experiment(text, "the experiment dict");
             SweepOptions opt;
@@ -332,7 +365,7 @@ PYBIND11_MODULE(stenomap, m) {
           });
           return py::module_::import("pandas").attr("read_csv")(out_dir + "/results.csv");
         },
-        py::arg("experiment"), py::arg("out_dir"), py::arg("resume") = false, py::arg("jobs") = 1,
+        py::arg("experiment"), py::arg("out_dir"), py::arg("resume") = false, py::arg("jobs") = 1, py::arg("progress") = py::none(),
         "Run an experiment (a YAML path or a dict of the same schema, docs/configs.md) into out_dir, as `stenomap "
         "sweep`; returns results.csv as a pandas DataFrame");
   m.def("texture",

@@ -8,9 +8,20 @@ namespace stenomap {
 
 namespace {
 std::atomic<bool> g_quiet{false};
+std::mutex g_sink_mutex;
+Progress::Sink g_sink;
+
+Progress::Sink current_sink() {
+  std::lock_guard lock(g_sink_mutex);
+  return g_sink;
 }
+}  // namespace
 
 void Progress::set_quiet(bool quiet) { g_quiet = quiet; }
+void Progress::set_sink(Sink sink) {
+  std::lock_guard lock(g_sink_mutex);
+  g_sink = std::move(sink);
+}
 bool Progress::quiet() { return g_quiet; }
 
 Progress::Progress(std::string label, int64_t total)
@@ -21,6 +32,15 @@ Progress::~Progress() { finish(); }
 
 void Progress::advance(int64_t n) {
   int64_t done = done_ += n;
+  if (const Sink sink = current_sink()) {
+    auto now = std::chrono::steady_clock::now();
+    std::unique_lock lock(mutex_, std::try_to_lock);
+    if (!lock.owns_lock() || now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    lock.unlock();
+    sink(label_, done, total_);
+    return;
+  }
   if (g_quiet) return;
   auto now = std::chrono::steady_clock::now();
   auto min_gap = tty_ ? std::chrono::milliseconds(100) : std::chrono::milliseconds(5000);
@@ -31,9 +51,14 @@ void Progress::advance(int64_t n) {
 }
 
 void Progress::finish() {
-  std::lock_guard lock(mutex_);
+  std::unique_lock lock(mutex_);
   if (finished_) return;
   finished_ = true;
+  if (const Sink sink = current_sink()) {
+    lock.unlock();
+    sink(label_, total_, total_);
+    return;
+  }
   if (g_quiet) return;
   double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   // Short steps print nothing in logs; a terminal always closes its bar line.

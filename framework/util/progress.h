@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <string>
 
@@ -21,6 +22,11 @@ class Progress {
 
   static void set_quiet(bool quiet);
   static bool quiet();
+  // Where progress goes instead of stderr (the Python module's callbacks): called with
+  // the label, the steps done and the total, at most every 100 ms and once at the end;
+  // from any thread. An empty function restores stderr.
+  using Sink = std::function<void(const std::string& label, int64_t done, int64_t total)>;
+  static void set_sink(Sink sink);
 
  private:
   void draw(int64_t done, bool final);

@@ -67,6 +67,13 @@ def test_lesions_equal_stenomap_lesions(phantom_dir, tmp_path):
         assert a["degree_percent"] == pytest.approx(b["degree_percent"], abs=1e-9)
         assert a["centre_mm"] == pytest.approx(b["centre_mm"], abs=1e-9)
     assert ours["psf_sigma_mm"] == pytest.approx(theirs["psf_sigma_mm"])
+    # The centrelines: the points of the .centrelines.csv beside lesions.json.
+    import pandas
+    csv = pandas.read_csv(tmp_path / "lesions.centrelines.csv")
+    assert len(ours["centrelines"]) == csv["branch"].nunique() == 3
+    for line in ours["centrelines"]:
+        rows = csv[csv["branch"] == line["branch"]]
+        assert np.allclose(np.array(line["points_mm"]), rows[["x", "y", "z"]].to_numpy())
 
 
 def test_geometry_round_trips_and_arrays_are_shared(tmp_path):
@@ -184,3 +191,14 @@ def test_texture_equals_the_ibsi_reference():
         assert merged[f] == pytest.approx(m, abs=0.006), f
     with pytest.raises(ValueError, match="aggregation|averaged"):
         stenomap.texture(image, mask, aggregation="mean")
+
+
+def test_sweep_reports_progress_to_a_callback(tmp_path):
+    calls = []
+    stenomap.sweep(EXPERIMENT, str(tmp_path / "p"), jobs=2, progress=lambda label, done, total: calls.append((label, done, total)))
+    assert calls, "no progress reported"
+    label, done, total = calls[-1]
+    assert label.startswith("sweep") and done == total == 4
+    assert all(0 <= d <= t for _, d, t in calls)
+    with pytest.raises(TypeError, match="progress"):
+        stenomap.sweep(EXPERIMENT, str(tmp_path / "q"), progress=3)
