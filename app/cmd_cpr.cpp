@@ -12,7 +12,7 @@
 #include "framework/render/scene_inputs.h"
 #include "framework/util/atomic_file.h"
 #include "framework/util/error.h"
-#include "reports/line_plot.h"
+#include "reports/lesion_profile_plot.h"
 
 namespace stenomap::cli {
 namespace {
@@ -21,31 +21,6 @@ struct CprCliOptions {
   std::string volume, lesions, map, branch = "all", out, profile_dir;
   double half_width_mm = 6, pixel_mm = 0.2, window = 800, level = 200;
 };
-
-// The diameter profile of one branch: lumen diameter and reference against arc length,
-// the lesions shaded with their minimal lumen diameter and degree.
-LinePlot profile_plot(const ProfileBranch& b, const nlohmann::json& lesions) {
-  LinePlot plot;
-  plot.title = fmt::format("branch {}: lumen diameter", b.id);
-  plot.x_label = "arc length (mm)";
-  plot.y_label = "diameter (mm)";
-  plot.x_from_zero = true;
-  PlotSeries d{"lumen diameter", {}, {}, "#1f77b4"}, ref{"reference", {}, {}, "#2ca02c"};
-  d.markers = ref.markers = false;
-  ref.dashed = true;
-  for (size_t k = 0; k < b.arc_mm.size(); ++k) {
-    if (std::isfinite(b.diameter_mm[k])) d.points.push_back({b.arc_mm[k], b.diameter_mm[k]});
-    if (std::isfinite(b.reference_mm[k])) ref.points.push_back({b.arc_mm[k], b.reference_mm[k]});
-  }
-  plot.series = {d, ref};
-  for (const auto& l : lesions)
-    if (l.value("branch", -1) == b.id)
-      plot.bands.push_back({l.value("start_arc_mm", 0.0), l.value("end_arc_mm", 0.0),
-                            fmt::format("L{} {:.0f} %, MLD {:.2f}", l.value("id", 0), l.value("degree_percent", 0.0),
-                                        l.value("mld_mm", 0.0)),
-                            l.value("significant", false) ? "#d62728" : "#ff7f0e"});
-  return plot;
-}
 
 int run_cpr(const CprCliOptions& c) {
   using namespace render;
@@ -66,7 +41,7 @@ int run_cpr(const CprCliOptions& c) {
     ensure_directory(c.profile_dir);
     for (int id : ids) {
       const std::string path = (std::filesystem::path(c.profile_dir) / fmt::format("branch_{}.svg", id)).string();
-      write_text_atomically(path, render_svg(profile_plot(reading.branches[id], reading.lesions)));
+      write_text_atomically(path, render_svg(lesion_profile_plot(reading.branches[id], reading.lesions)));
     }
     fmt::print("wrote {} diameter profile{} to {}\n", ids.size(), ids.size() == 1 ? "" : "s", c.profile_dir);
   }

@@ -45,6 +45,22 @@ std::string figures_section(const ReportContent& c) {
   return s;
 }
 
+// Per dataset: its lesion table, the CPR thumbnail, the diameter profiles.
+std::string lesions_section(const ReportContent& c) {
+  std::string s;
+  for (const auto& d : c.lesions) {
+    s += "<h3>" + xml_escape(d.dataset) + "</h3>\n";
+    if (d.table.rows.empty()) s += "<p>No lesion.</p>\n";
+    else s += html_table(d.table);
+    if (!d.cpr.png.empty())
+      s += fmt::format("<figure><img alt=\"{0}\" src=\"data:image/png;base64,{1}\"><figcaption>{0}: straightened CPR of the "
+                       "branches with lesions</figcaption></figure>\n",
+                       xml_escape(d.dataset), base64_encode(d.cpr.png));
+    for (const auto& p : d.profiles) s += "<figure>" + p.svg + "<figcaption>" + xml_escape(p.caption) + "</figcaption></figure>\n";
+  }
+  return s;
+}
+
 std::string provenance_section(const ReportContent& c) {
   std::string s = "<dl>\n";
   for (const auto& [key, value] : c.facts) s += fmt::format("<dt>{}</dt><dd>{}</dd>\n", xml_escape(key), xml_escape(value));
@@ -61,6 +77,7 @@ std::string html_report(const ReportContent& c) {
   for (const auto& t : c.tables) s += html_table(t);
   if (!c.plots.empty()) s += "<h2>Plots</h2>\n" + plots_section(c);
   if (!c.figures.empty()) s += "<h2>Figures</h2>\n" + figures_section(c);
+  if (!c.lesions.empty()) s += "<h2>Lesions</h2>\n" + lesions_section(c);
   s += "<h2>Per dataset</h2>\n" + html_table(c.first_point);
   s += "<h2>Provenance</h2>\n" + provenance_section(c);
   return s + "</body>\n</html>\n";

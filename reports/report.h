@@ -11,6 +11,8 @@ namespace stenomap {
 
 // `compare`: other sweep folders whose FROC curves are drawn on this report's FROC plot
 // (e.g. the seed's map and the lumen-profile detector over the same suite).
-void write_report(const std::string& dir, const std::vector<std::string>& compare = {});
+// `lesions_dir`: the <dataset>.json files of `stenomap lesions` for the lesion section
+// ("": none); their CPR thumbnails go to <dir>/lesions/, their profiles to <dir>/plots/.
+void write_report(const std::string& dir, const std::vector<std::string>& compare = {}, const std::string& lesions_dir = "");
 
 }  // namespace stenomap

@@ -22,11 +22,20 @@ struct ReportFigure {
   std::string png;   // the file's bytes
 };
 
+// One dataset of the lesion section (reports/lesion_section.h).
+struct ReportLesions {
+  std::string dataset;
+  Table table;                        // one row per lesion
+  ReportFigure cpr;                   // path: lesions/<dataset>.cpr.png beside report.md
+  std::vector<ReportPlot> profiles;   // one per branch with lesions
+};
+
 struct ReportContent {
   std::string title, description;
   std::vector<Table> tables;
   std::vector<ReportPlot> plots;
   std::vector<ReportFigure> figures;
+  std::vector<ReportLesions> lesions;                       // from --lesions, else empty
   Table first_point;                                        // one row per dataset
   std::vector<std::pair<std::string, std::string>> facts;   // provenance and timings, in order
   std::string config;                                       // the resolved experiment, pretty JSON
