@@ -16,5 +16,7 @@ endfunction()
 stenomap_fuzzer(experiment LIBS stenomap_config)
 stenomap_fuzzer(image_header SOURCES ${root}/framework/io/header_check.cpp LIBS stenomap_util)
 stenomap_fuzzer(segment_grades SOURCES ${root}/eval/segment_grades.cpp LIBS stenomap_util)
+stenomap_fuzzer(phantom_spec SOURCES ${root}/phantoms/spec.cpp ${root}/phantoms/yaml_reader.cpp ${root}/phantoms/centreline.cpp ${root}/phantoms/scene.cpp
+                ${root}/phantoms/coronary_anatomy.cpp LIBS stenomap_config stenomap_volume Eigen3::Eigen)
 stenomap_fuzzer(paraview_preset SOURCES ${root}/framework/render/paraview_preset.cpp ${root}/framework/render/transfer_function.cpp
                 LIBS stenomap_volume)
