@@ -18,5 +18,9 @@ stenomap_fuzzer(image_header SOURCES ${root}/framework/io/header_check.cpp LIBS 
 stenomap_fuzzer(segment_grades SOURCES ${root}/eval/segment_grades.cpp LIBS stenomap_util)
 stenomap_fuzzer(phantom_spec SOURCES ${root}/phantoms/spec.cpp ${root}/phantoms/yaml_reader.cpp ${root}/phantoms/centreline.cpp ${root}/phantoms/scene.cpp
                 ${root}/phantoms/coronary_anatomy.cpp LIBS stenomap_config stenomap_volume Eigen3::Eigen)
+set(render_yaml ${root}/framework/render/render_panel.cpp ${root}/framework/render/camera.cpp ${root}/framework/render/number_list.cpp
+    ${root}/framework/render/transfer_function.cpp ${root}/framework/render/paraview_preset.cpp)
+stenomap_fuzzer(view_state SOURCES ${root}/viewer/view_state.cpp ${root}/viewer/script.cpp ${render_yaml}
+                LIBS stenomap_volume stenomap_registry yaml-cpp)
 stenomap_fuzzer(paraview_preset SOURCES ${root}/framework/render/paraview_preset.cpp ${root}/framework/render/transfer_function.cpp
                 LIBS stenomap_volume)

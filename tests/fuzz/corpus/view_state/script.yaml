@@ -1,0 +1,11 @@
+actions:
+  - set: {delta: 0.3, camera: [10, 20, 1.5]}
+  - drag: {pane: 3d, from: [0.5, 0.5], to: [0.75, 0.5], button: right}
+  - brush: {axis: std, from: 10, to: 60}
+  - roi: {pane: coronal, from: [3, 4], to: [20, 30]}
+  - invert: radius
+  - kmeans: {k: 5, cluster: 2}
+  - lesion: 2
+  - wait: 7
+  - save_state: out/state.yaml
+  - screenshot: out/shot.png
