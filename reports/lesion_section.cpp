@@ -10,7 +10,6 @@
 #include "framework/render/cpr_reading.h"
 #include "framework/render/scene_inputs.h"
 #include "framework/util/error.h"
-#include "framework/util/results.h"
 #include "reports/lesion_profile_plot.h"
 
 namespace fs = std::filesystem;
@@ -30,8 +29,7 @@ ReportLesions one_dataset(const fs::path& file) {
   ReportLesions out;
   out.dataset = file.stem().string();
   const LesionReading reading = read_lesion_files(file.string());
-  const nlohmann::json doc = read_json(file.string());
-  std::string ct = doc.value("input", std::string());
+  std::string ct = reading.input;
   if (ct.empty()) throw runtime_error(file.string(), "names no \"input\" CT (written by `stenomap lesions`)");
   if (!fs::exists(ct) && fs::exists(file.parent_path() / ct)) ct = (file.parent_path() / ct).string();  // relative to the file
   out.table.header = {"lesion", "branch", "degree (%)", "length (mm)", "MLD (mm)", "reference (mm)", "plaque", "significant"};

@@ -23,6 +23,7 @@ LesionReading read_lesion_files(const std::string& lesions_json) {
   if (!doc.is_object() || !doc.contains("lesions") || !doc["lesions"].is_array())
     throw runtime_error(lesions_json, "expected the lesions.json of `stenomap lesions` (an object with a lesions list)");
   out.lesions = doc["lesions"];
+  if (doc.contains("input") && doc["input"].is_string()) out.input = doc["input"].get<std::string>();
   const std::string csv = lesion_file_beside(lesions_json, ".centrelines.csv");
   std::ifstream in(csv);
   if (!in) throw runtime_error(csv, "no such file (written beside lesions.json by `stenomap lesions`)");

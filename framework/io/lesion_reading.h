@@ -24,6 +24,7 @@ struct ProfileBranch {
 struct LesionReading {
   std::vector<ProfileBranch> branches;  // by id
   nlohmann::json lesions;               // the "lesions" array of lesions.json
+  std::string input;                    // the CT it was made of, as recorded ("" when not)
 };
 // Reads lesions.json and the .centrelines.csv beside it; an error names the file and
 // line and what was expected.

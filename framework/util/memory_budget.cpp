@@ -123,12 +123,12 @@ std::string format_bytes(double bytes) {
 }
 
 void check_memory(const std::string& path, const std::array<int64_t, 3>& size, double bytes_per_voxel, const std::string& what) {
-  std::optional<uint64_t> room = available_memory_bytes();
-  if (!room || *room == 0) {
+  {
     std::lock_guard lock(budget_mutex);
     if (budget && *budget == 0) return;  // --max-memory 0: no check
-    if (!room) return;                   // nothing to compare with
   }
+  const std::optional<uint64_t> room = available_memory_bytes();
+  if (!room) return;  // nothing to compare with
   const double need = static_cast<double>(size[0]) * static_cast<double>(size[1]) * static_cast<double>(size[2]) * bytes_per_voxel;
   if (need <= static_cast<double>(*room)) return;
   throw runtime_error(path, fmt::format("{} needs about {} ({}x{}x{} voxels x {:g} bytes), {} is available; use a smaller "

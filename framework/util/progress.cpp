@@ -10,8 +10,10 @@ namespace {
 std::atomic<bool> g_quiet{false};
 std::mutex g_sink_mutex;
 Progress::Sink g_sink;
+std::atomic<bool> g_has_sink{false};  // so that advance() takes no lock without a sink
 
 Progress::Sink current_sink() {
+  if (!g_has_sink) return {};
   std::lock_guard lock(g_sink_mutex);
   return g_sink;
 }
@@ -21,6 +23,7 @@ void Progress::set_quiet(bool quiet) { g_quiet = quiet; }
 void Progress::set_sink(Sink sink) {
   std::lock_guard lock(g_sink_mutex);
   g_sink = std::move(sink);
+  g_has_sink = static_cast<bool>(g_sink);
 }
 bool Progress::quiet() { return g_quiet; }
 

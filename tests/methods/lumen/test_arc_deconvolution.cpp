@@ -6,11 +6,11 @@
 #include <numbers>
 
 #include "framework/registry/registry.h"
-#include "framework/volume/gaussian_blur.h"
 #include "methods/lumen/arc_deconvolution.h"
 #include "methods/lumen/cross_section.h"
 #include "methods/lumen/lesions.h"
 #include "methods/lumen/lumen_profile.h"
+#include "tests/methods/lumen/tube_scene.h"
 
 using namespace stenomap;
 
@@ -93,24 +93,10 @@ TEST_CASE("the PSF sigma from a blurred tube's edges", "[lumen][deconvolution]")
   const auto p = LumenProfileParams::from(Registry::instance().resolve(PluginKind::Measure, "lumen_profile", {}));
   for (double blur : {0.35, 0.45, 0.55}) {
     CAPTURE(blur);
-    Geometry g;
-    g.size = {48, 41, 41};
     const double h = 0.35;
-    g.spacing = {h, h, h};
-    g.origin = {0, -20 * h, -20 * h};
-    Volume<float> v(g);
-    for (int64_t z = 0; z < g.size[2]; ++z)
-      for (int64_t y = 0; y < g.size[1]; ++y)
-        for (int64_t x = 0; x < g.size[0]; ++x) {
-          double acc = 0;  // 4 x 4 sub-samples: the voxel's partial volume
-          for (int b = 0; b < 4; ++b)
-            for (int a = 0; a < 4; ++a)
-              acc += std::hypot(g.origin[1] + (y + (a + 0.5) / 4 - 0.5) * h, g.origin[2] + (z + (b + 0.5) / 4 - 0.5) * h) < 1.6 ? 400.0 : -100.0;
-          v(x, y, z) = static_cast<float>(acc / 16);
-        }
-    gaussian_blur(v, blur);
-    Branch b;
-    for (double s = 0; s <= (g.size[0] - 1) * h + 1e-9; s += 0.25) b.points.push_back({{s, 0, 0}, {1, 0, 0}, 1.6, s});
+    const Volume<float> v =
+        test::straight_scene(h, [](double, double y, double z) { return std::hypot(y, z) < 1.6 ? 400.0 : -100.0; }, blur);
+    const Branch b = test::axis_branch(v, 1.6);
     const double sigma = psf_sigma_from_sections({measure_cross_sections(v, b, p.cross_section)});
     // The effective blur: the PSF with the voxel's box and the linear interpolation's
     // tent (variance h^2 / 12 + h^2 / 6).
