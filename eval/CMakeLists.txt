@@ -2,7 +2,7 @@
 # judges maps without knowing what made them) nor phantoms/ (it reads label volumes).
 stenomap_layer(eval framework)
 add_library(stenomap_eval STATIC
-  connectivity.cpp run_labelling.cpp physical_ball.cpp detection.cpp region_truth.cpp region_score.cpp
+  physical_ball.cpp detection.cpp region_truth.cpp region_score.cpp
   grid_check.cpp segment_grades.cpp segment_score.cpp froc.cpp input_files.cpp lesion_score.cpp)
 target_link_libraries(stenomap_eval PUBLIC stenomap_io stenomap_registry)
 

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "eval/connectivity.h"
-#include "eval/run_labelling.h"
+#include "framework/volume/connectivity.h"
+#include "framework/volume/run_labelling.h"
 #include "framework/util/conventions.h"
 #include "framework/volume/volume.h"
 

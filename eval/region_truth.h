@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "eval/connectivity.h"
+#include "framework/volume/connectivity.h"
 #include "eval/detection.h"
 #include "framework/volume/volume.h"
 

@@ -11,7 +11,7 @@ target_link_libraries(stenomap_util PUBLIC fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE Eigen3::Eigen yaml-cpp stenomap_opencv)
 
 add_library(stenomap_volume STATIC volume/volume.cpp volume/morphology.cpp volume/distance_transform.cpp volume/gaussian_blur.cpp
-            volume/interpolate.cpp volume/hu_check.cpp)
+            volume/interpolate.cpp volume/hu_check.cpp volume/connectivity.cpp volume/run_labelling.cpp)
 target_link_libraries(stenomap_volume PUBLIC stenomap_util)
 
 add_library(stenomap_registry STATIC registry/parameter.cpp registry/registry.cpp)

@@ -1,26 +1,27 @@
-// The ITK translation unit for connected components in methods/measures.
 #include "methods/measures/line_components.h"
 
-#include <itkConnectedComponentImageFilter.h>
-#include <itkRelabelComponentImageFilter.h>
-
-#include "framework/io/itk_bridge.h"
+#include "framework/volume/run_labelling.h"
 
 namespace stenomap {
 
+// On runs (framework/volume/run_labelling): the line mask is sparse, so labelling its
+// runs costs a fraction of a label volume's 4 bytes per voxel (ITK's filter pair wrote
+// two, 0.8 s of a 512x512x300 map).
 void remove_small_components(Volume<uint8_t>& mask, int64_t min_voxels) {
   if (min_voxels <= 1 || mask.empty()) return;
-  using Mask = ItkImage<uint8_t>;
-  using Labels = itk::Image<uint32_t, 3>;
-  auto cc = itk::ConnectedComponentImageFilter<Mask, Labels>::New();
-  cc->SetInput(itk_view(mask));
-  cc->SetFullyConnected(true);
-  auto relabel = itk::RelabelComponentImageFilter<Labels, Labels>::New();
-  relabel->SetInput(cc->GetOutput());
-  relabel->SetMinimumObjectSize(static_cast<itk::SizeValueType>(min_voxels));
-  relabel->Update();
-  const uint32_t* l = relabel->GetOutput()->GetBufferPointer();
-  for (size_t i = 0; i < mask.voxels(); ++i) mask[i] = l[i] != 0;
+  const Components c = label_components(extract_runs(mask, [](uint8_t v) -> uint16_t { return v != 0; }), Connectivity::Vertex);
+  const RunImage& r = c.runs;
+  const int64_t ny = r.size[1], nz = r.size[2];
+  for (int64_t z = 0; z < nz; ++z)
+    for (int64_t y = 0; y < ny; ++y) {
+      const int64_t row = r.row(y, z);
+      uint8_t* line = mask.data() + mask.index(0, y, z);
+      for (uint64_t i = r.row_start[row]; i < r.row_start[row + 1]; ++i) {
+        const Run& run = r.runs[i];
+        const uint8_t keep = c.sizes[c.run_component[i]] >= min_voxels;
+        for (int32_t x = run.x_begin; x < run.x_end; ++x) line[x] = keep;
+      }
+    }
 }
 
 }  // namespace stenomap

@@ -1,10 +1,10 @@
-#include "eval/connectivity.h"
+#include "framework/volume/connectivity.h"
 
 #include <fmt/format.h>
 
 #include "framework/util/error.h"
 
-namespace stenomap::eval {
+namespace stenomap {
 
 Connectivity connectivity_from_int(int64_t n, const char* key) {
   if (n == 6) return Connectivity::Face;
@@ -13,4 +13,4 @@ Connectivity connectivity_from_int(int64_t n, const char* key) {
   throw usage_error(key, fmt::format("expected 6, 18 or 26, got {}", n));
 }
 
-}  // namespace stenomap::eval
+}  // namespace stenomap

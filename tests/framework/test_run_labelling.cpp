@@ -6,11 +6,11 @@
 #include <queue>
 #include <random>
 
-#include "eval/run_labelling.h"
+#include "framework/volume/run_labelling.h"
 #include "tests/eval/hand_built.h"
 
 using namespace stenomap;
-using namespace stenomap::eval;
+
 
 namespace {
 

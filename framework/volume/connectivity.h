@@ -3,7 +3,7 @@
 // corners).
 #include <cstdint>
 
-namespace stenomap::eval {
+namespace stenomap {
 
 enum class Connectivity { Face = 6, Edge = 18, Vertex = 26 };
 
@@ -12,4 +12,4 @@ Connectivity connectivity_from_int(int64_t n, const char* key = "connectivity");
 
 inline int to_int(Connectivity c) { return static_cast<int>(c); }
 
-}  // namespace stenomap::eval
+}  // namespace stenomap

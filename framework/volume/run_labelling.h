@@ -14,10 +14,10 @@
 #include <optional>
 #include <vector>
 
-#include "eval/connectivity.h"
+#include "framework/volume/connectivity.h"
 #include "framework/volume/volume.h"
 
-namespace stenomap::eval {
+namespace stenomap {
 
 // Voxels [x_begin, x_end) of one row, all of class `value` (> 0).
 struct Run {
@@ -81,4 +81,4 @@ struct Components {
 
 Components label_components(RunImage runs, Connectivity c);
 
-}  // namespace stenomap::eval
+}  // namespace stenomap

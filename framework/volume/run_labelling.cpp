@@ -1,9 +1,9 @@
-#include "eval/run_labelling.h"
+#include "framework/volume/run_labelling.h"
 
 #include <algorithm>
 #include <numeric>
 
-namespace stenomap::eval {
+namespace stenomap {
 
 namespace {
 
@@ -98,4 +98,4 @@ Volume<uint32_t> Components::label_volume(const Geometry& g) const {
   return labels;
 }
 
-}  // namespace stenomap::eval
+}  // namespace stenomap
