@@ -16,45 +16,52 @@ namespace {
 
 inline int64_t clamp_index(int64_t i, int64_t n) { return i < 0 ? 0 : (i >= n ? n - 1 : i); }
 
-// Fused, symmetric correlation of one source with up to three kernels of orders
-// 0, 1, 2 (even orders symmetric, order 1 antisymmetric):
-//   out_o = k_o[0] row(i) + sum_{t>0} k_o[t] (row(i+t) +- row(i-t)),
-// over `count` contiguous floats; each source row is loaded once for all kernels and
-// the inner loop vectorises. row() maps an index, possibly outside the volume, to data.
-template <class RowFn>
-void correlate_fused(const GaussianKernel* const* k, const int* order, int nk, int64_t i, size_t count, RowFn row,
-                     float* const* out) {
+// Fused, symmetric correlation of one source with NK kernels (output o is of odd order
+// iff bit o of OddMask; even orders are symmetric, odd ones antisymmetric):
+//   out_o[j] = k_o[0] row(i)[j] + sum_{t>0} k_o[t] (row(i+t)[j] +- row(i-t)[j]),
+// over `count` contiguous floats. Register-blocked: a block of kBlock outputs of every
+// kernel is accumulated over all taps before it is stored, so each source float is
+// loaded once per tap for all kernels and no partial sum goes through memory (the
+// tap-outer form was bound by those loads and stores). row() maps an index, possibly
+// outside the volume, to data.
+constexpr size_t kBlock = 16;
+
+template <int NK, unsigned OddMask, class RowFn>
+void correlate_fused(const GaussianKernel* const* k, int64_t i, size_t count, RowFn row, float* const* out) {
   const int r = k[0]->radius;
-  const float* c = row(i);
-  for (int o = 0; o < nk; ++o) {
-    const float w = (*k[o])[0];
-    float* __restrict dst = out[o];
-    for (size_t j = 0; j < count; ++j) dst[j] = w * c[j];
-  }
-  for (int t = 1; t <= r; ++t) {
-    const float* __restrict a = row(i + t);
-    const float* __restrict b = row(i - t);
-    if (nk == 3) {
-      const float w0 = (*k[0])[t], w1 = (*k[1])[t], w2 = (*k[2])[t];
-      float* __restrict d0 = out[0];
-      float* __restrict d1 = out[1];
-      float* __restrict d2 = out[2];
-      for (size_t j = 0; j < count; ++j) {
-        const float sum = a[j] + b[j], diff = a[j] - b[j];
-        d0[j] += w0 * sum;
-        d1[j] += w1 * diff;
-        d2[j] += w2 * sum;
-      }
-    } else {
-      for (int o = 0; o < nk; ++o) {
-        const float w = (*k[o])[t];
-        float* __restrict dst = out[o];
-        if (order[o] == 1)
-          for (size_t j = 0; j < count; ++j) dst[j] += w * (a[j] - b[j]);
-        else
-          for (size_t j = 0; j < count; ++j) dst[j] += w * (a[j] + b[j]);
+  std::vector<const float*> rows(static_cast<size_t>(2 * r + 1));
+  for (int t = -r; t <= r; ++t) rows[static_cast<size_t>(t + r)] = row(i + t);
+  const float* const* plus = rows.data() + r;  // plus[t] = row(i + t), plus[-t] = row(i - t)
+  std::vector<float> weights(static_cast<size_t>(NK * (r + 1)));
+  for (int o = 0; o < NK; ++o)
+    for (int t = 0; t <= r; ++t) weights[static_cast<size_t>(o * (r + 1) + t)] = (*k[o])[t];
+  const float* w = weights.data();
+  auto tap = [](int o, float sum, float diff) { return ((OddMask >> o) & 1u) ? diff : sum; };
+  size_t j = 0;
+  for (; j + kBlock <= count; j += kBlock) {
+    float acc[NK][kBlock];
+    const float* c = plus[0] + j;
+    for (int o = 0; o < NK; ++o)
+      for (size_t q = 0; q < kBlock; ++q) acc[o][q] = w[o * (r + 1)] * c[q];
+    for (int t = 1; t <= r; ++t) {
+      const float* __restrict a = plus[t] + j;
+      const float* __restrict b = plus[-t] + j;
+      for (size_t q = 0; q < kBlock; ++q) {
+        const float sum = a[q] + b[q], diff = a[q] - b[q];
+        for (int o = 0; o < NK; ++o) acc[o][q] += w[o * (r + 1) + t] * tap(o, sum, diff);
       }
     }
+    for (int o = 0; o < NK; ++o)
+      for (size_t q = 0; q < kBlock; ++q) out[o][j + q] = acc[o][q];
+  }
+  for (; j < count; ++j) {
+    float acc[NK];
+    for (int o = 0; o < NK; ++o) acc[o] = w[o * (r + 1)] * plus[0][j];
+    for (int t = 1; t <= r; ++t) {
+      const float sum = plus[t][j] + plus[-t][j], diff = plus[t][j] - plus[-t][j];
+      for (int o = 0; o < NK; ++o) acc[o] += w[o * (r + 1) + t] * tap(o, sum, diff);
+    }
+    for (int o = 0; o < NK; ++o) out[o][j] = acc[o];
   }
 }
 
@@ -99,14 +106,14 @@ void ensure(std::vector<float>& v, size_t n) {
   if (v.size() < n) v.resize(n);
 }
 
-// z pass of slice z: the input buffer holds the halo slices (border-replicated);
-// s0, s1, s2 = orders 0, 1, 2 along z.
+// z pass of rows [y0, y1) of slice z: the input buffer holds the halo slices
+// (border-replicated); s0, s1, s2 = orders 0, 1, 2 along z, at the rows' offsets.
 template <class SliceFn>
-void z_pass(const Kernels& K, SliceFn in_slice, int64_t z, size_t slice, SlabScratch& S) {
+void z_pass(const Kernels& K, SliceFn in_slice, int64_t z, int64_t y0, int64_t y1, int64_t nx, SlabScratch& S) {
+  const size_t off = static_cast<size_t>(y0 * nx), count = static_cast<size_t>((y1 - y0) * nx);
   const GaussianKernel* kz[3] = {&K.g[2][0], &K.g[2][1], &K.g[2][2]};
-  const int orders[3] = {0, 1, 2};
-  float* outs[3] = {S.s0.data(), S.s1.data(), S.s2.data()};
-  correlate_fused(kz, orders, 3, z, slice, in_slice, outs);
+  float* outs[3] = {S.s0.data() + off, S.s1.data() + off, S.s2.data() + off};
+  correlate_fused<3, 0b010>(kz, z, count, [&](int64_t zz) { return in_slice(zz) + off; }, outs);
 }
 
 // y pass of row y of the z-filtered slice: a[] = (y order, z order) 00, 10, 20 from s0;
@@ -117,13 +124,12 @@ void y_pass(const Kernels& K, int64_t y, int64_t nx, int64_t ny, SlabScratch& S)
     return [src, nx, ny](int64_t yy) { return src + static_cast<size_t>(clamp_index(yy, ny) * nx); };
   };
   const GaussianKernel* ky[3] = {&K.g[1][0], &K.g[1][1], &K.g[1][2]};
-  const int orders[3] = {0, 1, 2};
   float* from_s0[3] = {S.a[0].data() + off, S.a[1].data() + off, S.a[2].data() + off};
   float* from_s1[2] = {S.a[3].data() + off, S.a[4].data() + off};
   float* from_s2[1] = {S.a[5].data() + off};
-  correlate_fused(ky, orders, 3, y, static_cast<size_t>(nx), rows_of(S.s0.data()), from_s0);
-  correlate_fused(ky, orders, 2, y, static_cast<size_t>(nx), rows_of(S.s1.data()), from_s1);
-  correlate_fused(ky, orders, 1, y, static_cast<size_t>(nx), rows_of(S.s2.data()), from_s2);
+  correlate_fused<3, 0b010>(ky, y, static_cast<size_t>(nx), rows_of(S.s0.data()), from_s0);
+  correlate_fused<2, 0b10>(ky, y, static_cast<size_t>(nx), rows_of(S.s1.data()), from_s1);
+  correlate_fused<1, 0b0>(ky, y, static_cast<size_t>(nx), rows_of(S.s2.data()), from_s2);
 }
 
 // x pass of row y and its eigenvalues: each component's row, border-replicated by the
@@ -136,10 +142,13 @@ void x_pass_and_eigenvalues(const Kernels& K, int64_t y, int64_t nx, int r, Slab
     for (int i = 0; i < r; ++i) p[i] = row[0], p[r + nx + i] = row[nx - 1];
     std::copy(row, row + nx, p + r);
     const GaussianKernel* kx[1] = {&K.x[c]};
-    const int order[1] = {kOrderX[c]};
     float* out[1] = {S.h[c].data()};
     const float* q = p + r;
-    correlate_fused(kx, order, 1, 0, static_cast<size_t>(nx), [q](int64_t t) { return q + t; }, out);
+    auto at = [q](int64_t t) { return q + t; };
+    if (kOrderX[c] == 1)
+      correlate_fused<1, 0b1>(kx, 0, static_cast<size_t>(nx), at, out);
+    else
+      correlate_fused<1, 0b0>(kx, 0, static_cast<size_t>(nx), at, out);
   }
   const size_t base = static_cast<size_t>(y * nx);
   eigenvalues_of_row(S.h, nx, out1 + base, out2 + base, out3 + base);
@@ -233,6 +242,9 @@ void for_each_eigen_slab(const Geometry& grid, const SliceProvider& input, const
   slab = std::min(slab, nz);
   const int64_t slabs = (nz + slab - 1) / slab;
   tbb::enumerable_thread_specific<SlabScratch> scratch;
+  // Rows per tile: its z output (3 rows each, with the halo) and y output (6 each) in
+  // about 512 KB, half a core's L2.
+  const int64_t tile = std::max<int64_t>(8, int64_t(2048 * 1024 / 4) / (9 * std::max<int64_t>(1, nx)) - 2 * r);
 
   tbb::parallel_for(int64_t(0), slabs, [&](int64_t s) {
     SlabScratch& S = scratch.local();
@@ -276,17 +288,24 @@ void for_each_eigen_slab(const Geometry& grid, const SliceProvider& input, const
         std::fill(out1, out1 + slice, 0.f), std::fill(out2, out2 + slice, 0.f), std::fill(out3, out3 + slice, 0.f);
         continue;
       }
-      z_pass(K, in_slice, z, slice, S);
-      for (int64_t y = 0; y < ny; ++y)
-        if (is_active_row(z, y)) y_pass(K, y, nx, ny, S);
-      for (int64_t y = 0; y < ny; ++y) {
-        if (is_active_row(z, y)) {
-          x_pass_and_eigenvalues(K, y, nx, r, S, out1, out2, out3);
-          continue;
+      // In tiles of rows, so that a tile's z- and y-filtered rows stay in the core's
+      // cache from one pass to the next; a tile's z pass covers its rows and their
+      // y halo (clamped at the border), and a tile without an active row is skipped.
+      for (int64_t y0 = 0; y0 < ny; y0 += tile) {
+        const int64_t y1 = std::min(ny, y0 + tile);
+        bool tile_active = false;
+        for (int64_t y = y0; y < y1; ++y) tile_active |= is_active_row(z, y);
+        if (tile_active) z_pass(K, in_slice, z, std::max<int64_t>(0, y0 - r), std::min(ny, y1 + r), nx, S);
+        for (int64_t y = y0; y < y1; ++y) {
+          if (is_active_row(z, y)) {
+            y_pass(K, y, nx, ny, S);
+            x_pass_and_eigenvalues(K, y, nx, r, S, out1, out2, out3);
+            continue;
+          }
+          const size_t base = static_cast<size_t>(y * nx);
+          std::fill(out1 + base, out1 + base + nx, 0.f), std::fill(out2 + base, out2 + base + nx, 0.f);
+          std::fill(out3 + base, out3 + base + nx, 0.f);
         }
-        const size_t base = static_cast<size_t>(y * nx);
-        std::fill(out1 + base, out1 + base + nx, 0.f), std::fill(out2 + base, out2 + base + nx, 0.f);
-        std::fill(out3 + base, out3 + base + nx, 0.f);
       }
     }
 
