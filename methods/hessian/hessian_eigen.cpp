@@ -243,7 +243,8 @@ void for_each_eigen_slab(const Geometry& grid, const SliceProvider& input, const
   const int64_t slabs = (nz + slab - 1) / slab;
   tbb::enumerable_thread_specific<SlabScratch> scratch;
   // Rows per tile: its z output (3 rows each, with the halo) and y output (6 each) in
-  // about 512 KB, half a core's L2.
+  // about 2 MB (~100 rows of 512). Measured on the 2-core build machine, 512x512x300:
+  // 0.5, 1, 2, 4 and 16 MB gave 1.47, 1.42, 1.30, 1.43, 1.40 s; whole slices 1.79 s.
   const int64_t tile = std::max<int64_t>(8, int64_t(2048 * 1024 / 4) / (9 * std::max<int64_t>(1, nx)) - 2 * r);
 
   tbb::parallel_for(int64_t(0), slabs, [&](int64_t s) {
