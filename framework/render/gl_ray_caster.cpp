@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "framework/render/egl_context.h"
+#include "framework/render/gl_compute.h"
 #include "framework/util/error.h"
 
 namespace stenomap::render {
@@ -112,22 +113,6 @@ const char* glsl_type(size_t components) {
   return types[components - 1];
 }
 
-GLuint compile(GLenum type, const std::string& source) {
-  GLuint s = glCreateShader(type);
-  const char* text = source.c_str();
-  glShaderSource(s, 1, &text, nullptr);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[4096] = {};
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    glDeleteShader(s);
-    throw runtime_error("OpenGL shader", fmt::format("compilation failed: {}", std::strtok(log, "\n")));
-  }
-  return s;
-}
-
 GLuint texture_3d(GLenum internal_format, GLenum type, const void* data, const Geometry& g, bool linear) {
   GLuint t;
   glCreateTextures(GL_TEXTURE_3D, 1, &t);
@@ -214,7 +199,7 @@ void GlRayCaster::load(const RenderScene& scene) {
     if (s.program) glDeleteProgram(s.program);
     s.program = 0;
     s.program_source.clear();
-    GLuint vs = compile(GL_VERTEX_SHADER, vertex_shader), fs = compile(GL_FRAGMENT_SHADER, source);
+    GLuint vs = compile_shader(GL_VERTEX_SHADER, vertex_shader), fs = compile_shader(GL_FRAGMENT_SHADER, source);
     GLuint program = glCreateProgram();
     glAttachShader(program, vs);
     glAttachShader(program, fs);

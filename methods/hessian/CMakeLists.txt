@@ -1,6 +1,8 @@
 # methods/hessian: Gaussian derivative kernels, the slab Hessian engine, eigenvalues.
-add_library(stenomap_hessian STATIC gaussian_kernels.cpp hessian_eigen.cpp eigen_cache.cpp eigen_source.cpp itk_reference.cpp)
-target_link_libraries(stenomap_hessian PUBLIC stenomap_volume stenomap_io TBB::tbb ${ITK_LIBRARIES})
+add_library(stenomap_hessian STATIC gaussian_kernels.cpp hessian_eigen.cpp gl_hessian_eigen.cpp eigen_cache.cpp eigen_source.cpp
+            itk_reference.cpp)
+target_link_libraries(stenomap_hessian PUBLIC stenomap_volume stenomap_io stenomap_render TBB::tbb ${ITK_LIBRARIES}
+  PRIVATE PkgConfig::EPOXY)
 if(STENOMAP_SIMD_FLAGS)
   target_compile_options(stenomap_hessian PRIVATE ${STENOMAP_SIMD_FLAGS})
 endif()

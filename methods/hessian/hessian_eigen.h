@@ -26,6 +26,14 @@
 
 namespace stenomap {
 
+// Where the engine runs: on the CPU (TBB, AVX2) or in OpenGL 4.5 compute shaders
+// (gl_hessian_eigen.h) on the headless EGL context, a GPU's or llvmpipe's.
+enum class HessianBackend { Cpu, Gl };
+
+// "cpu" or "gl"; anything else is a usage error naming `key`.
+HessianBackend hessian_backend_from(const std::string& name, const char* key = "backend");
+const char* to_string(HessianBackend b);
+
 struct HessianOptions {
   double sigma_mm = 1.0;
   int window = 13;                // odd, voxels
@@ -37,6 +45,8 @@ struct HessianOptions {
   // rows that hold an active voxel and are 0 elsewhere, and slices without one are not
   // filtered at all. Exact inside active rows; not combinable with `gradient`.
   const uint8_t* active = nullptr;
+  HessianBackend backend = HessianBackend::Cpu;
+  int64_t gpu_bytes = 0;  // the GL backend's buffer budget per slab; 0 = 512 MB
 };
 
 // Writes input slice z (0 <= z < nz, x fastest) into `out` (nx*ny floats). The engine

@@ -1,0 +1,70 @@
+#pragma once
+// OpenGL 4.5 compute on the headless EGL context: one process-wide context for compute
+// work (a GPU's when EGL finds one, Mesa's llvmpipe otherwise), compute programs
+// compiled once per source, and shader storage buffers. Callers hold the lock for the
+// whole of their work: GL contexts are current on one thread at a time.
+//
+// Compute kernels live with the method they compute (methods/hessian/gl_hessian_eigen);
+// this file knows no method.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+
+namespace stenomap::render {
+
+// A GL shader object compiled from `source`, or a runtime error naming the first line
+// of the compiler's log. `type` is a GLenum (GL_COMPUTE_SHADER, GL_FRAGMENT_SHADER, ...).
+unsigned compile_shader(unsigned type, const std::string& source);
+
+// A shader storage buffer of `bytes` bytes (GPU memory), freed with the object.
+class GlBuffer {
+ public:
+  explicit GlBuffer(size_t bytes);
+  ~GlBuffer();
+  GlBuffer(const GlBuffer&) = delete;
+  GlBuffer& operator=(const GlBuffer&) = delete;
+
+  void upload(size_t offset, const void* data, size_t bytes);
+  void download(size_t offset, void* data, size_t bytes) const;
+  void bind(unsigned binding) const;  // to layout(std430, binding = N)
+  size_t bytes() const { return bytes_; }
+
+ private:
+  unsigned id_ = 0;
+  size_t bytes_ = 0;
+};
+
+class GlCompute {
+ public:
+  // The shared context, created on first use; a runtime error (subject kGlUnavailable)
+  // when there is no EGL or no OpenGL 4.5 here.
+  static GlCompute& shared();
+
+  // Makes the context current on this thread for the life of the returned lock.
+  std::unique_lock<std::mutex> lock();
+
+  // The linked compute program of `source` (compiled on first use, then cached).
+  unsigned program(const std::string& source);
+  // Runs `program` (already in use with its uniforms set) over groups, then waits until
+  // its buffer writes are visible to the next dispatch and to downloads.
+  void dispatch(unsigned groups_x, unsigned groups_y = 1, unsigned groups_z = 1);
+
+  std::string renderer();
+  bool is_software();  // llvmpipe or softpipe: no GPU
+
+  ~GlCompute();
+
+ private:
+  GlCompute();
+  struct State;
+  std::unique_ptr<State> state_;
+  std::mutex mutex_;
+};
+
+// Whether a GPU (not Mesa's software rasteriser) offers OpenGL 4.5 through EGL here;
+// false, not an error, when there is no EGL at all.
+bool gl_gpu_available();
+
+}  // namespace stenomap::render
