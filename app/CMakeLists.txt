@@ -9,5 +9,5 @@ get_property(cli_libs GLOBAL PROPERTY STENOMAP_CLI_LIBS)
 # so that the Python module runs the same sweeps (python/).
 add_library(stenomap_sweep_backend STATIC sweep_backend.cpp)
 target_link_libraries(stenomap_sweep_backend PUBLIC ${cli_libs} TBB::tbb)
-add_executable(stenomap main.cpp cli_parsers.cpp slurm_scripts.cpp ${command_sources})
+add_executable(stenomap main.cpp cli_parsers.cpp backend_option.cpp slurm_scripts.cpp ${command_sources})
 target_link_libraries(stenomap PRIVATE stenomap_sweep_backend ${cli_libs} CLI11::CLI11 TBB::tbb)

@@ -3,6 +3,7 @@
 
 #include <chrono>
 
+#include "app/backend_option.h"
 #include "app/command.h"
 #include "framework/config/experiment.h"
 #include "framework/io/image_io.h"
@@ -21,7 +22,7 @@ Command map_command(CLI::App& parent) {
   auto* app = parent.add_subcommand("map", "Compute the stenosis map of a CT volume (in HU): the lumen-profile lesion map, or the seed's stenosis map");
   set_example(app, "stenomap map ccta.nii.gz -o ccta.map.mha --u8 --set vessel_diameter_mm=3.0");
   struct Opts {
-    std::string in, out, config, measure = kDefaultMapMeasure;
+    std::string in, out, config, measure = kDefaultMapMeasure, backend = "auto";
     std::vector<std::string> set;
     bool u8 = false;
   };
@@ -32,6 +33,7 @@ Command map_command(CLI::App& parent) {
   app->add_option("--measure", o->measure, "lumen_profile (lesions, the default), stenosis_map (the seed's method, robust defaults) or stenosis_map_published")->capture_default_str();
   add_set_option(app, o->set);
   app->add_flag("--u8", o->u8, "Store the 8-bit map of §3.5 (0..255 for [0,1])");
+  add_backend_option(app, o->backend);
   return {app, [o] {
             std::string measure = o->measure;
             ParamSet params;
@@ -57,9 +59,11 @@ Command map_command(CLI::App& parent) {
             Volume<float> image = read_volume<float>(o->in);
             require_finite(image, o->in);
             if (const std::string w = hu_warning(image); !w.empty()) fmt::print(stderr, "stenomap: warning: {}: {}\n", o->in, w);
+            const HessianBackend backend = resolve_backend(o->backend);
             auto t0 = std::chrono::steady_clock::now();
             Progress progress("stenosis map", 1);
             MeasureContext ctx;
+            ctx.backend = backend;
             Volume<float> map = make_measure(measure, params)->run(image, ctx);
             progress.finish();
             double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -67,7 +71,7 @@ Command map_command(CLI::App& parent) {
             else write_volume(map, o->out);
             size_t above = 0;
             for (float v : map) above += v > t_constrict;
-            nlohmann::json config{{"measure", measure}, {"params", params.to_json()}, {"u8", o->u8},
+            nlohmann::json config{{"measure", measure}, {"params", params.to_json()}, {"u8", o->u8}, {"backend", to_string(backend)},
                                   {"classification", {{"T_constrict", t_constrict}}}};
             write_result_json(o->out + ".json",
                               {{"input", o->in}, {"map", o->out}, {"measure", measure}, {"params", params.to_json()},

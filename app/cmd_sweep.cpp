@@ -1,6 +1,7 @@
 // stenomap sweep <exp.yaml> -o <dir> [--dry-run] [--resume] [--shard i/N]
 #include <fmt/format.h>
 
+#include "app/backend_option.h"
 #include "app/command.h"
 #include "app/slurm_scripts.h"
 #include "app/sweep_backend.h"
@@ -13,7 +14,7 @@ Command sweep_command(CLI::App& parent) {
   auto* app = parent.add_subcommand("sweep", "Run an experiment's parameter sweep over its datasets and score every point");
   set_example(app, "stenomap sweep experiments/table3_8.yaml -o out/table3_8");
   struct Opts {
-    std::string config, out, shard, cache_dir;
+    std::string config, out, shard, cache_dir, backend = "auto";
     bool dry_run = false, resume = false, emit_slurm = false;
     size_t shards = 0, jobs = 1;
   };
@@ -31,6 +32,7 @@ Command sweep_command(CLI::App& parent) {
   app->add_flag("--emit-slurm", o->emit_slurm,
                 "Write <dir>/sweep.sbatch (a Slurm job array over the shards), merge.sbatch and submit.sh; run nothing");
   app->add_option("--shards", o->shards, "Shards of the Slurm job array (default: one per dataset)");
+  add_backend_option(app, o->backend);
   return {app, [o] {
             Experiment ex = load_experiment(o->config);
             if (o->out.empty() && !o->dry_run) throw usage_error("-o", "an output folder is required (or use --dry-run)");
@@ -41,7 +43,7 @@ Command sweep_command(CLI::App& parent) {
               return 0;
             }
             SweepOptions opt{o->out, o->resume, Shard::parse(o->shard), o->dry_run, o->jobs};
-            SweepSummary s = run_experiment(ex, opt, o->cache_dir);
+            SweepSummary s = run_experiment(ex, opt, o->cache_dir, resolve_backend(o->backend));
             if (!o->dry_run)
               fmt::print("{}: {} rows ({} run now) over {} datasets x {} points, {} Hessian computations, {:.1f} s -> {}\n",
                          ex.name, s.rows, s.rows_run, s.datasets, s.points, s.hessian_computations, s.wall_s, o->out);

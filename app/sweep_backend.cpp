@@ -87,13 +87,13 @@ std::vector<DatasetSource> list_datasets(const DatasetSpec& spec, int64_t seed) 
 
 }  // namespace
 
-SweepBackend plugin_sweep_backend(const std::string& cache_dir) {
+SweepBackend plugin_sweep_backend(const std::string& cache_dir, HessianBackend hessian) {
   SweepBackend b;
   b.list = list_datasets;
   b.make_cache = [cache_dir]() -> std::unique_ptr<DatasetCache> { return std::make_unique<EigenFieldCache>(cache_dir); };
-  b.measure = [](const SweepDataset& d, const std::string& measure, const ParamSet& p, DatasetCache& c) {
+  b.measure = [hessian](const SweepDataset& d, const std::string& measure, const ParamSet& p, DatasetCache& c) {
     // The cache this backend made (make_cache above), checked.
-    MeasureContext ctx{&dynamic_cast<EigenFieldCache&>(c)};
+    MeasureContext ctx{&dynamic_cast<EigenFieldCache&>(c), hessian};
     return make_measure(measure, p)->run(d.image, ctx);
   };
   b.score = [](const Volume<float>& map, const SweepDataset& d, const std::string& scorer, const ParamSet& p) {
@@ -113,8 +113,9 @@ SweepBackend plugin_sweep_backend(const std::string& cache_dir) {
   return b;
 }
 
-SweepSummary run_experiment(const Experiment& ex, const SweepOptions& opt, const std::string& cache_dir) {
-  SweepSummary s = run_sweep(ex, plugin_sweep_backend(cache_dir), opt);
+SweepSummary run_experiment(const Experiment& ex, const SweepOptions& opt, const std::string& cache_dir,
+                            HessianBackend hessian) {
+  SweepSummary s = run_sweep(ex, plugin_sweep_backend(cache_dir, hessian), opt);
   if (opt.dry_run) return s;
   auto rows = read_result_rows((fs::path(opt.out_dir) / "results.jsonl").string());
   const std::string column = ex.outputs.table_column.empty() ? "dataset" : ex.outputs.table_column;

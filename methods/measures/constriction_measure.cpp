@@ -27,7 +27,8 @@ class Constriction : public Measure {
     const SliceProvider input = preprocessed_slices(image, params_.pre);
     Volume<float> out = image.like<float>(0.f);
     for (double k : params_.stenosis.scales) {
-      const HessianOptions h = params_.stenosis_hessian(k);
+      HessianOptions h = params_.stenosis_hessian(k);
+      h.backend = ctx.backend;
       const auto fields = eigen_fields(image, h, params_.pre.tag(), input, ctx.cache);
       const EigenFields& f = *fields;
       for (size_t i = 0; i < out.voxels(); ++i)

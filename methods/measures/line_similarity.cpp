@@ -23,6 +23,7 @@ class LineSimilarity : public Measure {
   Volume<float> run(const Volume<float>& image, MeasureContext& ctx) const override {
     HessianOptions h = params_.vessel_hessian();
     h.gradient = h.gradient || output_ == "G_lambda1";
+    h.backend = ctx.backend;
     const auto fields = eigen_fields(image, h, params_.pre.tag(), preprocessed_slices(image, params_.pre), ctx.cache);
     const EigenFields& f = *fields;
     Volume<float> out = image.like<float>();

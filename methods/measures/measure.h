@@ -18,8 +18,11 @@ namespace stenomap {
 
 class EigenFieldCache;
 
+enum class HessianBackend;
+
 struct MeasureContext {
   EigenFieldCache* cache = nullptr;  // optional
+  HessianBackend backend{};          // where the Hessian engine runs (HessianBackend::Cpu = 0)
 };
 
 class Measure {

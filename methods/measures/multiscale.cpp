@@ -50,7 +50,8 @@ void for_each_scale(const Volume<float>& image, const std::vector<double>& sigma
   const double magnitude = input_magnitude(image, pre);
   for (double sigma : sigmas) {
     const int window = 2 * static_cast<int>(std::ceil(truncate * sigma / min_spacing)) + 1;
-    const HessianOptions h = hessian_options(sigma, window, true, pre.intensity_scale());
+    HessianOptions h = hessian_options(sigma, window, true, pre.intensity_scale());
+    h.backend = ctx.backend;
     const auto fields = eigen_fields(image, h, pre.tag(), input, ctx.cache);
     if (flat(*fields, magnitude)) continue;
     scale(ScaleContext{*fields, sigma});

@@ -109,7 +109,8 @@ HessianOptions StenosisMapParams::stenosis_hessian(double k) const {
                          pre.intensity_scale());
 }
 
-StenosisMapResult compute_stenosis_map(const Volume<float>& image, const StenosisMapParams& P, EigenFieldCache* cache) {
+StenosisMapResult compute_stenosis_map(const Volume<float>& image, const StenosisMapParams& P, EigenFieldCache* cache,
+                                       HessianBackend backend) {
   StenosisMapResult out;
   const size_t slice = static_cast<size_t>(image.nx() * image.ny());
   Preprocessing vessel_pre = P.pre;
@@ -120,7 +121,9 @@ StenosisMapResult compute_stenosis_map(const Volume<float>& image, const Stenosi
   // Pass 1, eq. 3.3: tube detection -> line mask.
   out.line_mask = image.like<uint8_t>(0);
   uint8_t* lm = out.line_mask.data();
-  for_each_eigen_part(image, P.vessel_hessian(), vessel_pre.tag(), preprocessed_slices(image, vessel_pre), cache,
+  HessianOptions vessel = P.vessel_hessian();
+  vessel.backend = backend;
+  for_each_eigen_part(image, vessel, vessel_pre.tag(), preprocessed_slices(image, vessel_pre), cache,
                       [&](const EigenSlab& s) {
                         const size_t off = static_cast<size_t>(s.z0) * slice, n = static_cast<size_t>(s.z1 - s.z0) * slice;
                         for (size_t i = 0; i < n; ++i)
@@ -139,6 +142,7 @@ StenosisMapResult compute_stenosis_map(const Volume<float>& image, const Stenosi
   for (double k : P.stenosis.scales) {
     HessianOptions h = P.stenosis_hessian(k);
     h.active = ss;  // the constriction is only needed inside the search space
+    h.backend = backend;
     for_each_eigen_part(image, h, P.pre.tag(), preprocessed_slices(image, P.pre), cache, [&](const EigenSlab& s) {
       const size_t off = static_cast<size_t>(s.z0) * slice, n = static_cast<size_t>(s.z1 - s.z0) * slice;
       for (size_t i = 0; i < n; ++i)
@@ -154,7 +158,7 @@ class StenosisMapMeasure : public Measure {
  public:
   explicit StenosisMapMeasure(const ParamSet& p) : params_(StenosisMapParams::from(p, MapPasses::Both)), output_(p.get_string("output")) {}
   Volume<float> run(const Volume<float>& image, MeasureContext& ctx) const override {
-    StenosisMapResult r = compute_stenosis_map(image, params_, ctx.cache);
+    StenosisMapResult r = compute_stenosis_map(image, params_, ctx.cache, ctx.backend);
     if (output_ == "map") return r.map;
     const Volume<uint8_t>& mask = output_ == "line_mask" ? r.line_mask : r.search_space;
     Volume<float> v = image.like<float>();

@@ -9,15 +9,18 @@
 #include <vector>
 
 #include "framework/registry/registry.h"
+#include "methods/hessian/hessian_eigen.h"
 #include "methods/measures/measure.h"
 
 namespace stenomap::test {
 
 inline Volume<float> run_measure(const std::string& name, const std::vector<std::string>& assignments,
-                                 const Volume<float>& image, EigenFieldCache* cache = nullptr) {
+                                 const Volume<float>& image, EigenFieldCache* cache = nullptr,
+                                 HessianBackend backend = HessianBackend::Cpu) {
   const ParamSet p = Registry::instance().resolve(PluginKind::Measure, name, assignments);
   MeasureContext ctx;
   ctx.cache = cache;
+  ctx.backend = backend;
   return make_measure(name, p)->run(image, ctx);
 }
 
