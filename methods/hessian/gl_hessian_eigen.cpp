@@ -197,13 +197,18 @@ void gl_for_each_eigen_slab(const Geometry& grid, const SliceProvider& input, co
   if (slice * (slab + halo) * 6 > int64_t(INT32_MAX))
     slab = std::max<int64_t>(1, int64_t(INT32_MAX) / (6 * slice) - halo);  // GLSL indices are 32-bit
 
-  // Which rows (z, y) hold an active voxel: the others are zero, as on the CPU.
-  std::vector<uint8_t> row_active;
+  // The active extent [lo, hi) of each row (z, y): outside it the values are zero, as
+  // on the CPU.
+  std::vector<std::pair<int64_t, int64_t>> extent;
   if (opt.active) {
-    row_active.assign(static_cast<size_t>(ny * nz), 0);
-    for (int64_t zy = 0; zy < ny * nz; ++zy)
-      for (int64_t x = 0; x < nx && !row_active[static_cast<size_t>(zy)]; ++x)
-        row_active[static_cast<size_t>(zy)] = opt.active[static_cast<size_t>(zy * nx + x)] != 0;
+    extent.assign(static_cast<size_t>(ny * nz), {0, 0});
+    for (int64_t zy = 0; zy < ny * nz; ++zy) {
+      const uint8_t* a = opt.active + static_cast<size_t>(zy * nx);
+      int64_t lo = 0, hi = nx;
+      while (lo < nx && !a[lo]) ++lo;
+      while (hi > lo && !a[hi - 1]) --hi;
+      extent[static_cast<size_t>(zy)] = lo < hi ? std::make_pair(lo, hi) : std::make_pair(int64_t(0), int64_t(0));
+    }
   }
 
   render::GlCompute& gl = render::GlCompute::shared();
@@ -262,11 +267,11 @@ void gl_for_each_eigen_slab(const Geometry& grid, const SliceProvider& input, co
     }
     if (opt.active)
       for (int64_t z = z0; z < z1; ++z)
-        for (int64_t y = 0; y < ny; ++y)
-          if (!row_active[static_cast<size_t>(z * ny + y)]) {
-            const size_t at = static_cast<size_t>((z - z0) * slice + y * nx);
-            for (float* f : l) std::fill(f + at, f + at + nx, 0.f);
-          }
+        for (int64_t y = 0; y < ny; ++y) {
+          const auto [lo, hi] = extent[static_cast<size_t>(z * ny + y)];
+          const size_t at = static_cast<size_t>((z - z0) * slice + y * nx);
+          for (float* f : l) std::fill(f + at, f + at + lo, 0.f), std::fill(f + at + hi, f + at + nx, 0.f);
+        }
     consumer(view);
   }
   glUseProgram(0);

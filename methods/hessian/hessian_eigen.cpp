@@ -117,26 +117,28 @@ void z_pass(const Kernels& K, SliceFn in_slice, int64_t z, int64_t y0, int64_t y
   correlate_fused<3, 0b010>(kz, z, count, [&](int64_t zz) { return in_slice(zz) + off; }, outs);
 }
 
-// y pass of row y of the z-filtered slice: a[] = (y order, z order) 00, 10, 20 from s0;
-// 01, 11 from s1; 02 from s2.
-void y_pass(const Kernels& K, int64_t y, int64_t nx, int64_t ny, SlabScratch& S) {
-  const size_t off = static_cast<size_t>(y * nx);
+// y pass of columns [c0, c1) of row y of the z-filtered slice: a[] = (y order, z order)
+// 00, 10, 20 from s0; 01, 11 from s1; 02 from s2.
+void y_pass(const Kernels& K, int64_t y, int64_t nx, int64_t ny, int64_t c0, int64_t c1, SlabScratch& S) {
+  const size_t off = static_cast<size_t>(y * nx + c0), count = static_cast<size_t>(c1 - c0);
   auto rows_of = [&](const float* src) {
-    return [src, nx, ny](int64_t yy) { return src + static_cast<size_t>(clamp_index(yy, ny) * nx); };
+    return [src, nx, ny, c0](int64_t yy) { return src + static_cast<size_t>(clamp_index(yy, ny) * nx + c0); };
   };
   const GaussianKernel* ky[3] = {&K.g[1][0], &K.g[1][1], &K.g[1][2]};
   float* from_s0[3] = {S.a[0].data() + off, S.a[1].data() + off, S.a[2].data() + off};
   float* from_s1[2] = {S.a[3].data() + off, S.a[4].data() + off};
   float* from_s2[1] = {S.a[5].data() + off};
-  correlate_fused<3, 0b010>(ky, y, static_cast<size_t>(nx), rows_of(S.s0.data()), from_s0);
-  correlate_fused<2, 0b10>(ky, y, static_cast<size_t>(nx), rows_of(S.s1.data()), from_s1);
-  correlate_fused<1, 0b0>(ky, y, static_cast<size_t>(nx), rows_of(S.s2.data()), from_s2);
+  correlate_fused<3, 0b010>(ky, y, count, rows_of(S.s0.data()), from_s0);
+  correlate_fused<2, 0b10>(ky, y, count, rows_of(S.s1.data()), from_s1);
+  correlate_fused<1, 0b0>(ky, y, count, rows_of(S.s2.data()), from_s2);
 }
 
 // x pass of row y and its eigenvalues: each component's row, border-replicated by the
 // radius, correlated with its scaled x kernel, then l1 >= l2 >= l3 per voxel.
-void x_pass_and_eigenvalues(const Kernels& K, int64_t y, int64_t nx, int r, SlabScratch& S, float* out1, float* out2,
-                            float* out3) {
+// Only columns [lo, hi) are computed (the others are 0): they read a[] in
+// [lo - r, hi + r), which the y pass filled, or the replicated border.
+void x_pass_and_eigenvalues(const Kernels& K, int64_t y, int64_t nx, int r, int64_t lo, int64_t hi, SlabScratch& S,
+                            float* out1, float* out2, float* out3) {
   for (int c = 0; c < 6; ++c) {
     const float* row = S.a[kSourceA[c]].data() + static_cast<size_t>(y * nx);
     float* p = S.pad[c].data();
@@ -144,15 +146,19 @@ void x_pass_and_eigenvalues(const Kernels& K, int64_t y, int64_t nx, int r, Slab
     std::copy(row, row + nx, p + r);
     const GaussianKernel* kx[1] = {&K.x[c]};
     float* out[1] = {S.h[c].data()};
-    const float* q = p + r;
+    const float* q = p + r + lo;
     auto at = [q](int64_t t) { return q + t; };
     if (kOrderX[c] == 1)
-      correlate_fused<1, 0b1>(kx, 0, static_cast<size_t>(nx), at, out);
+      correlate_fused<1, 0b1>(kx, 0, static_cast<size_t>(hi - lo), at, out);
     else
-      correlate_fused<1, 0b0>(kx, 0, static_cast<size_t>(nx), at, out);
+      correlate_fused<1, 0b0>(kx, 0, static_cast<size_t>(hi - lo), at, out);
   }
   const size_t base = static_cast<size_t>(y * nx);
-  eigenvalues_of_row(S.h, nx, out1 + base, out2 + base, out3 + base);
+  eigenvalues_of_row(S.h, hi - lo, out1 + base + lo, out2 + base + lo, out3 + base + lo);
+  for (float* o : {out1, out2, out3}) {
+    std::fill(o + base, o + base + lo, 0.f);
+    std::fill(o + base + hi, o + base + nx, 0.f);
+  }
 }
 
 // G_l1 = |grad l1| of slices [z0, z1) by central differences per voxel (one-sided at
@@ -230,22 +236,32 @@ void for_each_eigen_slab(const Geometry& grid, const SliceProvider& input, const
   }
 
   if (opt.active && opt.gradient) throw usage_error("gradient", "an active mask cannot be combined with the eigenvalue gradient");
-  // Which rows (z, y) hold an active voxel; a slice is active if any of its rows is.
-  std::vector<uint8_t> row_active, slice_active;
+  // The active extent [lo, hi) of each row (z, y): from its first to past its last
+  // active voxel (hi = 0 without one); a slice is active if any of its rows is.
+  std::vector<int32_t> row_lo, row_hi;
+  std::vector<uint8_t> slice_active;
   if (opt.active) {
-    row_active.assign(static_cast<size_t>(ny * nz), 0);
+    row_lo.assign(static_cast<size_t>(ny * nz), 0), row_hi.assign(static_cast<size_t>(ny * nz), 0);
     slice_active.assign(static_cast<size_t>(nz), 0);
     tbb::parallel_for(int64_t(0), nz, [&](int64_t z) {
       for (int64_t y = 0; y < ny; ++y) {
         const uint8_t* a = opt.active + static_cast<size_t>((z * ny + y) * nx);
-        uint8_t any = 0;
-        for (int64_t x = 0; x < nx; ++x) any |= a[x];
-        row_active[static_cast<size_t>(z * ny + y)] = any != 0;
-        slice_active[static_cast<size_t>(z)] |= any != 0;
+        int64_t lo = 0, hi = nx;
+        while (lo < nx && !a[lo]) ++lo;
+        while (hi > lo && !a[hi - 1]) --hi;
+        if (lo == nx) lo = hi = 0;
+        row_lo[static_cast<size_t>(z * ny + y)] = static_cast<int32_t>(lo);
+        row_hi[static_cast<size_t>(z * ny + y)] = static_cast<int32_t>(hi);
+        slice_active[static_cast<size_t>(z)] |= hi > lo;
       }
     });
   }
-  auto is_active_row = [&](int64_t z, int64_t y) { return !opt.active || row_active[static_cast<size_t>(z * ny + y)]; };
+  auto extent = [&](int64_t z, int64_t y) -> std::pair<int64_t, int64_t> {
+    if (!opt.active) return {0, nx};
+    const size_t i = static_cast<size_t>(z * ny + y);
+    return {row_lo[i], row_hi[i]};
+  };
+  auto is_active_row = [&](int64_t z, int64_t y) { return !opt.active || row_hi[static_cast<size_t>(z * ny + y)] > 0; };
   auto is_active_slice = [&](int64_t z) { return !opt.active || slice_active[static_cast<size_t>(z)]; };
 
   int64_t slab = opt.slab > 0 ? opt.slab : std::clamp<int64_t>(int64_t(4'000'000) / std::max<int64_t>(1, nx * ny), 4, 32);
@@ -309,8 +325,9 @@ void for_each_eigen_slab(const Geometry& grid, const SliceProvider& input, const
         if (tile_active) z_pass(K, in_slice, z, std::max<int64_t>(0, y0 - r), std::min(ny, y1 + r), nx, S);
         for (int64_t y = y0; y < y1; ++y) {
           if (is_active_row(z, y)) {
-            y_pass(K, y, nx, ny, S);
-            x_pass_and_eigenvalues(K, y, nx, r, S, out1, out2, out3);
+            const auto [lo, hi] = extent(z, y);
+            y_pass(K, y, nx, ny, std::max<int64_t>(0, lo - r), std::min(nx, hi + r), S);
+            x_pass_and_eigenvalues(K, y, nx, r, lo, hi, S, out1, out2, out3);
             continue;
           }
           const size_t base = static_cast<size_t>(y * nx);

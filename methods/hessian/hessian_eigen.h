@@ -41,9 +41,9 @@ struct HessianOptions {
   double intensity_scale = 1.0;   // multiplies the intensities before differentiation
   bool gradient = false;          // also compute G_l1
   int64_t slab = 0;               // slices per slab; 0 = automatic
-  // Optional voxel mask (x fastest, the whole grid): eigenvalues are computed only in
-  // rows that hold an active voxel and are 0 elsewhere, and slices without one are not
-  // filtered at all. Exact inside active rows; not combinable with `gradient`.
+  // Optional voxel mask (x fastest, the whole grid): eigenvalues are computed only from
+  // the first to the last active voxel of each row and are 0 elsewhere, and slices
+  // without one are not filtered at all. Exact there; not combinable with `gradient`.
   const uint8_t* active = nullptr;
   HessianBackend backend = HessianBackend::Cpu;
   int64_t gpu_bytes = 0;  // the GL backend's buffer budget per slab; 0 = 512 MB

@@ -175,7 +175,7 @@ TEST_CASE("the eigenvalue gradient is |grad l1| by central differences per voxel
   CHECK(f.g[i] == Approx(a * 0.5).epsilon(5e-3));  // per voxel: a * spacing
 }
 
-TEST_CASE("an active mask gives exact eigenvalues in active rows and zeros elsewhere", "[hessian]") {
+TEST_CASE("an active mask gives exact eigenvalues from each row's first to last active voxel and zeros elsewhere", "[hessian]") {
   auto v = field({15, 13, 17}, {0.4, 0.4, 0.5}, [](double x, double y, double z) { return std::cos(x) * std::exp(-0.1 * y * y) + z; });
   HessianOptions o;
   o.sigma_mm = 0.7;
@@ -183,13 +183,14 @@ TEST_CASE("an active mask gives exact eigenvalues in active rows and zeros elsew
   auto full = compute_eigen_fields(v, o);
   Volume<uint8_t> mask = v.like<uint8_t>(0);
   mask(3, 4, 5) = 1;
+  mask(7, 4, 5) = 1;  // row (4, 5): x 3..7
   mask(10, 12, 16) = 1;
   o.active = mask.data();
   auto part = compute_eigen_fields(v, o);
   for (int64_t z = 0; z < v.nz(); ++z)
     for (int64_t y = 0; y < v.ny(); ++y)
       for (int64_t x = 0; x < v.nx(); ++x) {
-        const bool row = (y == 4 && z == 5) || (y == 12 && z == 16);
+        const bool row = (y == 4 && z == 5 && x >= 3 && x <= 7) || (y == 12 && z == 16 && x == 10);
         const size_t i = v.index(x, y, z);
         REQUIRE(part.l1[i] == (row ? full.l1[i] : 0.f));
         REQUIRE(part.l3[i] == (row ? full.l3[i] : 0.f));
