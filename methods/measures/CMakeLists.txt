@@ -5,4 +5,8 @@ target_link_libraries(stenomap_measures PUBLIC stenomap_hessian stenomap_registr
 if(STENOMAP_SIMD_FLAGS)
   target_compile_options(stenomap_measures PRIVATE ${STENOMAP_SIMD_FLAGS})
 endif()
+# Nothing here reads errno or traps on floating-point exceptions: without them sqrt is
+# one instruction and divisions under a select if-convert, so the per-voxel loops (the
+# line test of eq. 3.3) vectorise. Results are unchanged (IEEE arithmetic as before).
+target_compile_options(stenomap_measures PRIVATE -fno-math-errno -fno-trapping-math)
 set_property(GLOBAL APPEND PROPERTY STENOMAP_CLI_LIBS stenomap_measures)

@@ -36,12 +36,16 @@ struct LineThresholds {
 // R_sheet > T_sheet, R_noise > T_noise and (with the gradient test) G_l1 < T_G.
 // With the cross-section condition, a positive l1 (an intensity dip along the tube,
 // which is what a stenosis is) is not blob-like, so R_blob uses max(-l1, 0).
+// (Written as a product of 0/1 factors, which GCC vectorises over voxels; the same
+// tests joined by && or & it does not.)
+inline float indicator(bool c) { return c ? 1.f : 0.f; }
 inline bool is_line(float l1, float l2, float l3, float g, const LineThresholds& t) {
   const bool published = t.condition == LineCondition::Published;
-  const bool signs = published ? (l1 < 0.f && l2 < 0.f) : (l2 < 0.f);
-  const float blob = published ? r_blob(l1, l2, l3) : r_blob(std::min(l1, 0.f), l2, l3);
-  return signs && blob < t.t_blob && r_sheet(l2, l3) > t.t_sheet && r_noise(l1, l2, l3) > t.t_noise &&
-         (!t.gradient_test || g < t.t_g);
+  const float blob = r_blob(published ? l1 : std::min(l1, 0.f), l2, l3);
+  return indicator(l2 < 0.f) * indicator(!published || l1 < 0.f) * indicator(blob < t.t_blob) *
+             indicator(r_sheet(l2, l3) > t.t_sheet) * indicator(r_noise(l1, l2, l3) > t.t_noise) *
+             indicator(!t.gradient_test || g < t.t_g) >
+         0.f;
 }
 
 // How |l1| enters F_N (eq. 3.9).

@@ -109,6 +109,22 @@ HessianOptions StenosisMapParams::stenosis_hessian(double k) const {
                          pre.intensity_scale());
 }
 
+namespace {
+
+// eq. 3.3 over the n voxels of a slab (g null: the gradient test is off); the
+// thresholds by value and __restrict pointers, so that the loop vectorises.
+void line_mask_of(const float* __restrict l1, const float* __restrict l2, const float* __restrict l3,
+                  const float* __restrict g, size_t n, LineThresholds t, uint8_t* __restrict out) {
+  if (g) {
+    for (size_t i = 0; i < n; ++i) out[i] = is_line(l1[i], l2[i], l3[i], g[i], t);
+    return;
+  }
+  t.gradient_test = false;
+  for (size_t i = 0; i < n; ++i) out[i] = is_line(l1[i], l2[i], l3[i], 0.f, t);
+}
+
+}  // namespace
+
 StenosisMapResult compute_stenosis_map(const Volume<float>& image, const StenosisMapParams& P, EigenFieldCache* cache,
                                        HessianBackend backend) {
   StenosisMapResult out;
@@ -126,8 +142,7 @@ StenosisMapResult compute_stenosis_map(const Volume<float>& image, const Stenosi
   for_each_eigen_part(image, vessel, vessel_pre.tag(), preprocessed_slices(image, vessel_pre), cache,
                       [&](const EigenSlab& s) {
                         const size_t off = static_cast<size_t>(s.z0) * slice, n = static_cast<size_t>(s.z1 - s.z0) * slice;
-                        for (size_t i = 0; i < n; ++i)
-                          lm[off + i] = is_line(s.l1[i], s.l2[i], s.l3[i], s.g ? s.g[i] : 0.f, line);
+                        line_mask_of(s.l1, s.l2, s.l3, s.g, n, line, lm + off);
                       });
 
   // Dilation: the line mask without specks, dilated, is the search space.
