@@ -147,6 +147,24 @@ void main() {
 }
 )";
 
+// Pass m: a per-voxel measure of the output slices [m0, m0 + nz_m) of the eigen range
+// (and of G_l1 when has_g); the measure's GLSL is inserted before main.
+const char* const kPassMHead = R"(
+layout(std430, binding = 4) readonly buffer L { float lf[]; };
+layout(std430, binding = 5) readonly buffer G { float gf[]; };
+layout(std430, binding = 6) writeonly buffer M { float mf[]; };
+uniform int m0, nz_m, has_g;
+)";
+const char* const kPassMMain = R"(
+void main() {
+  int slice = nx * ny, n = slice * nz_out;
+  int i = voxel_index();
+  if (i >= slice * nz_m) return;
+  int j = m0 * slice + i;
+  mf[i] = voxel_measure(lf[j], lf[n + j], lf[2 * n + j], has_g != 0 ? gf[i] : 0.0);
+}
+)";
+
 inline int64_t clamp_index(int64_t i, int64_t n) { return i < 0 ? 0 : (i >= n ? n - 1 : i); }
 
 // Runs the program in use over n voxels: groups of kGroup along x, rows of at most
@@ -156,10 +174,9 @@ void dispatch_over(render::GlCompute& gl, int64_t n) {
   gl.dispatch(static_cast<unsigned>(gx), static_cast<unsigned>((groups + gx - 1) / gx));
 }
 
-}  // namespace
-
-void gl_for_each_eigen_slab(const Geometry& grid, const SliceProvider& input, const HessianOptions& opt,
-                            const std::function<void(const EigenSlab&)>& consumer) {
+// The engine, with the per-voxel measure or without it (measure null: eigen slabs).
+void run_slabs(const Geometry& grid, const SliceProvider& input, const HessianOptions& opt, const GlVoxelMeasure* measure,
+               const std::function<void(const EigenSlab&)>& eigen_consumer, const MeasureSlabConsumer& measure_consumer) {
   if (opt.window < 3 || opt.window % 2 == 0)
     throw usage_error("window", "must be an odd number of voxels >= 3, got " + std::to_string(opt.window));
   if (!(opt.sigma_mm > 0)) throw usage_error("sigma", "must be > 0 mm");
@@ -185,7 +202,7 @@ void gl_for_each_eigen_slab(const Geometry& grid, const SliceProvider& input, co
 
   // Slab size: floats per output slice on the GPU are 1 (input) + 3 + 6 + 3 (+ 1 for
   // the gradient), plus the 2r (+2) halo input slices per slab.
-  const int64_t per_slice = (13 + (opt.gradient ? 1 : 0)) * slice * 4;
+  const int64_t per_slice = (13 + (opt.gradient ? 1 : 0) + (measure ? 1 : 0)) * slice * 4;
   const int64_t budget = opt.gpu_bytes > 0 ? opt.gpu_bytes : int64_t(512) << 20;
   const int64_t halo = 2 * r + (opt.gradient ? 2 : 0);
   int64_t slab = budget / per_slice - halo;
@@ -215,14 +232,15 @@ void gl_for_each_eigen_slab(const Geometry& grid, const SliceProvider& input, co
   auto held = gl.lock();
   const std::string header = kHeader;
   const unsigned pz = gl.program(header + kPassZ), py = gl.program(header + kPassY), px = gl.program(header + kPassX),
-                 pg = gl.program(header + kPassG);
+                 pg = gl.program(header + kPassG), pm = measure ? gl.program(header + kPassMHead + measure->glsl + kPassMMain) : 0;
 
   const int64_t e_max = slab + (opt.gradient ? 2 : 0), in_max = e_max + 2 * r;
   render::GlBuffer tap_buffer(taps.size() * 4), in_buffer(static_cast<size_t>(in_max * slice * 4)),
       z_buffer(static_cast<size_t>(3 * e_max * slice * 4)), y_buffer(static_cast<size_t>(6 * e_max * slice * 4)),
       l_buffer(static_cast<size_t>(3 * e_max * slice * 4)), g_buffer(static_cast<size_t>(std::max<int64_t>(1, opt.gradient ? slab * slice * 4 : 4)));
+  render::GlBuffer m_buffer(static_cast<size_t>(measure ? slab * slice * 4 : 4));
   tap_buffer.upload(0, taps.data(), taps.size() * 4);
-  tap_buffer.bind(0), in_buffer.bind(1), z_buffer.bind(2), y_buffer.bind(3), l_buffer.bind(4), g_buffer.bind(5);
+  tap_buffer.bind(0), in_buffer.bind(1), z_buffer.bind(2), y_buffer.bind(3), l_buffer.bind(4), g_buffer.bind(5), m_buffer.bind(6);
 
   auto set_sizes = [&](unsigned program, int64_t nz_out) {
     glUseProgram(program);
@@ -232,8 +250,10 @@ void gl_for_each_eigen_slab(const Geometry& grid, const SliceProvider& input, co
     glUniform1i(glGetUniformLocation(program, "radius"), r);
   };
 
-  std::vector<float> host_in(static_cast<size_t>(in_max * slice)), host_l(static_cast<size_t>(3 * e_max * slice)), host_g;
-  if (opt.gradient) host_g.resize(static_cast<size_t>(slab * slice));
+  std::vector<float> host_in(static_cast<size_t>(in_max * slice)), host_l, host_g, host_m;
+  if (measure) host_m.resize(static_cast<size_t>(slab * slice));
+  else host_l.resize(static_cast<size_t>(3 * e_max * slice));
+  if (opt.gradient && !measure) host_g.resize(static_cast<size_t>(slab * slice));
   for (int64_t z0 = 0; z0 < nz; z0 += slab) {
     const int64_t z1 = std::min(nz, z0 + slab);
     const int64_t e0 = opt.gradient ? std::max<int64_t>(0, z0 - 1) : z0, e1 = opt.gradient ? std::min(nz, z1 + 1) : z1;
@@ -251,10 +271,6 @@ void gl_for_each_eigen_slab(const Geometry& grid, const SliceProvider& input, co
     set_sizes(pz, ne), dispatch_over(gl, ne * slice);
     set_sizes(py, ne), dispatch_over(gl, ne * slice);
     set_sizes(px, ne), dispatch_over(gl, ne * slice);
-    const int64_t n = ne * slice, skip = (z0 - e0) * slice;
-    l_buffer.download(0, host_l.data(), static_cast<size_t>(3 * n * 4));
-    float* l[3] = {host_l.data() + skip, host_l.data() + n + skip, host_l.data() + 2 * n + skip};
-    EigenSlab view{z0, z1, l[0], l[1], l[2], nullptr};
     if (opt.gradient) {
       set_sizes(pg, ne);
       glUniform1i(glGetUniformLocation(pg, "g0"), static_cast<GLint>(z0 - e0));
@@ -262,6 +278,27 @@ void gl_for_each_eigen_slab(const Geometry& grid, const SliceProvider& input, co
       glUniform1i(glGetUniformLocation(pg, "z_lo"), 0);
       glUniform1i(glGetUniformLocation(pg, "z_hi"), static_cast<GLint>(ne - 1));
       dispatch_over(gl, out_n);
+    }
+    if (measure) {
+      set_sizes(pm, ne);
+      glUniform1i(glGetUniformLocation(pm, "m0"), static_cast<GLint>(z0 - e0));
+      glUniform1i(glGetUniformLocation(pm, "nz_m"), static_cast<GLint>(z1 - z0));
+      glUniform1i(glGetUniformLocation(pm, "has_g"), opt.gradient ? 1 : 0);
+      for (const auto& [name, value] : measure->uniforms) {
+        const GLint at = glGetUniformLocation(pm, name.c_str());
+        if (at < 0) throw runtime_error("GL voxel measure", "the measure's GLSL declares no uniform float '" + name + "'");
+        glUniform1f(at, value);
+      }
+      dispatch_over(gl, out_n);
+      m_buffer.download(0, host_m.data(), static_cast<size_t>(out_n * 4));
+      measure_consumer(z0, z1, host_m.data());
+      continue;
+    }
+    const int64_t n = ne * slice, skip = (z0 - e0) * slice;
+    l_buffer.download(0, host_l.data(), static_cast<size_t>(3 * n * 4));
+    float* l[3] = {host_l.data() + skip, host_l.data() + n + skip, host_l.data() + 2 * n + skip};
+    EigenSlab view{z0, z1, l[0], l[1], l[2], nullptr};
+    if (opt.gradient) {
       g_buffer.download(0, host_g.data(), static_cast<size_t>(out_n * 4));
       view.g = host_g.data();
     }
@@ -272,9 +309,21 @@ void gl_for_each_eigen_slab(const Geometry& grid, const SliceProvider& input, co
           const size_t at = static_cast<size_t>((z - z0) * slice + y * nx);
           for (float* f : l) std::fill(f + at, f + at + lo, 0.f), std::fill(f + at + hi, f + at + nx, 0.f);
         }
-    consumer(view);
+    eigen_consumer(view);
   }
   glUseProgram(0);
+}
+
+}  // namespace
+
+void gl_for_each_eigen_slab(const Geometry& grid, const SliceProvider& input, const HessianOptions& opt,
+                            const std::function<void(const EigenSlab&)>& consumer) {
+  run_slabs(grid, input, opt, nullptr, consumer, nullptr);
+}
+
+void gl_for_each_measure_slab(const Geometry& grid, const SliceProvider& input, const HessianOptions& opt,
+                              const GlVoxelMeasure& measure, const MeasureSlabConsumer& consumer) {
+  run_slabs(grid, input, opt, &measure, nullptr, consumer);
 }
 
 }  // namespace stenomap

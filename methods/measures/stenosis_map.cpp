@@ -7,6 +7,8 @@
 #include "framework/util/error.h"
 #include "framework/volume/morphology.h"
 #include "methods/hessian/eigen_source.h"
+#include "methods/hessian/gl_hessian_eigen.h"
+#include "methods/measures/eigen_measures_glsl.h"
 #include "methods/measures/line_components.h"
 #include "methods/measures/measure.h"
 
@@ -134,16 +136,25 @@ StenosisMapResult compute_stenosis_map(const Volume<float>& image, const Stenosi
   const LineThresholds line = P.vessel.line;
   const ConstrictionParams cp = P.stenosis.constriction;
 
-  // Pass 1, eq. 3.3: tube detection -> line mask.
+  // Pass 1, eq. 3.3: tube detection -> line mask. On the GL engine without a cache the
+  // line test runs on the GPU too (eigen_measures_glsl.h) and only the mask comes back.
+  const bool gpu_measures = backend == HessianBackend::Gl && !cache;
   out.line_mask = image.like<uint8_t>(0);
   uint8_t* lm = out.line_mask.data();
   HessianOptions vessel = P.vessel_hessian();
   vessel.backend = backend;
-  for_each_eigen_part(image, vessel, vessel_pre.tag(), preprocessed_slices(image, vessel_pre), cache,
-                      [&](const EigenSlab& s) {
-                        const size_t off = static_cast<size_t>(s.z0) * slice, n = static_cast<size_t>(s.z1 - s.z0) * slice;
-                        line_mask_of(s.l1, s.l2, s.l3, s.g, n, line, lm + off);
-                      });
+  if (gpu_measures) {
+    gl_for_each_measure_slab(image.geometry(), preprocessed_slices(image, vessel_pre), vessel, line_measure_glsl(line),
+                             [&](int64_t z0, int64_t z1, const float* v) {
+                               const size_t off = static_cast<size_t>(z0) * slice, n = static_cast<size_t>(z1 - z0) * slice;
+                               for (size_t i = 0; i < n; ++i) lm[off + i] = v[i] > 0.5f;
+                             });
+  } else {
+    for_each_eigen_part(image, vessel, vessel_pre.tag(), preprocessed_slices(image, vessel_pre), cache, [&](const EigenSlab& s) {
+      const size_t off = static_cast<size_t>(s.z0) * slice, n = static_cast<size_t>(s.z1 - s.z0) * slice;
+      line_mask_of(s.l1, s.l2, s.l3, s.g, n, line, lm + off);
+    });
+  }
 
   // Dilation: the line mask without specks, dilated, is the search space.
   remove_small_components(out.line_mask, P.vessel.min_component);
@@ -158,6 +169,15 @@ StenosisMapResult compute_stenosis_map(const Volume<float>& image, const Stenosi
     HessianOptions h = P.stenosis_hessian(k);
     h.active = ss;  // the constriction is only needed inside the search space
     h.backend = backend;
+    if (gpu_measures) {
+      gl_for_each_measure_slab(image.geometry(), preprocessed_slices(image, P.pre), h, constriction_measure_glsl(cp),
+                               [&](int64_t z0, int64_t z1, const float* v) {
+                                 const size_t off = static_cast<size_t>(z0) * slice, n = static_cast<size_t>(z1 - z0) * slice;
+                                 for (size_t i = 0; i < n; ++i)
+                                   if (ss[off + i]) map[off + i] = std::max(map[off + i], v[i]);
+                               });
+      continue;
+    }
     for_each_eigen_part(image, h, P.pre.tag(), preprocessed_slices(image, P.pre), cache, [&](const EigenSlab& s) {
       const size_t off = static_cast<size_t>(s.z0) * slice, n = static_cast<size_t>(s.z1 - s.z0) * slice;
       for (size_t i = 0; i < n; ++i)

@@ -59,6 +59,23 @@ TEST_CASE("the vesselness measures from the GL engine equal the CPU's within 1e-
   CHECK(flipped * 1000 <= line);
 }
 
+TEST_CASE("the stenosis map's GPU line test and constriction equal the GL eigen fields' CPU measures", "[measures][gl]") {
+  // Without a cache the per-voxel measures run on the GPU (eigen_measures_glsl.h); with
+  // one, the GL engine's eigen fields are kept and the CPU measures them.
+  const Volume<float>& v = phantom();
+  EigenFieldCache cache;
+  const Volume<float> fused = test::run_measure("stenosis_map", {}, v, nullptr, HessianBackend::Gl);
+  const Volume<float> cached = test::run_measure("stenosis_map", {}, v, &cache, HessianBackend::Gl);
+  CHECK(max_difference(fused, cached) < 1e-5);
+  for (const char* published : {"line_condition=published", "line_condition=cross_section"})
+    for (const char* norm : {"lambda1_normalization=none", "lambda1_normalization=norm", "lambda1_normalization=lambda3"}) {
+      INFO(published << " " << norm);
+      const std::vector<std::string> set{published, norm, "gradient_test=true", "T_G=0.01"};
+      CHECK(max_difference(test::run_measure("stenosis_map", set, v, nullptr, HessianBackend::Gl),
+                           test::run_measure("stenosis_map", set, v)) < 1e-3);
+    }
+}
+
 TEST_CASE("a cache keeps the GL engine's fields apart from the CPU engine's", "[measures][gl]") {
   const Volume<float>& v = phantom();
   EigenFieldCache cache;
