@@ -54,6 +54,18 @@ EGLDisplay open_display() {
 
 }  // namespace
 
+bool egl_gpu_device_present() {
+  const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  if (!has_extension(client, "EGL_EXT_device_enumeration")) return false;
+  EGLint count = 0;
+  if (!eglQueryDevicesEXT(0, nullptr, &count) || count <= 0) return false;
+  std::vector<EGLDeviceEXT> devices(count);
+  eglQueryDevicesEXT(count, devices.data(), &count);
+  for (EGLDeviceEXT device : devices)
+    if (!has_extension(eglQueryDeviceStringEXT(device, EGL_EXTENSIONS), "EGL_MESA_device_software")) return true;
+  return false;
+}
+
 EglContext::EglContext() {
   EGLDisplay d = open_display();
   display_ = d;

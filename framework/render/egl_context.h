@@ -12,6 +12,10 @@ namespace stenomap::render {
 // fall back to the CPU ray caster test for it, and let every other error surface.
 inline constexpr const char* kGlUnavailable = "OpenGL (EGL, headless)";
 
+// Whether EGL lists a hardware device (not Mesa's software one); opens no display and
+// creates no context, so it costs far less than an EglContext.
+bool egl_gpu_device_present();
+
 class EglContext {
  public:
   // A runtime error with one clear line when there is no EGL or no OpenGL 4.5.

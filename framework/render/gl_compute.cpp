@@ -111,6 +111,7 @@ bool GlCompute::is_software() {
 }
 
 bool gl_gpu_available() {
+  if (!egl_gpu_device_present()) return false;  // no context made on machines without a GPU
   try {
     GlCompute& gl = GlCompute::shared();
     auto held = gl.lock();
