@@ -1,7 +1,5 @@
 #include "app/backend_option.h"
 
-#include "framework/render/gl_compute.h"
-
 namespace stenomap::cli {
 
 void add_backend_option(CLI::App* app, std::string& backend) {
@@ -10,9 +8,6 @@ void add_backend_option(CLI::App* app, std::string& backend) {
       ->check(CLI::IsMember({"auto", "cpu", "gl"}));
 }
 
-HessianBackend resolve_backend(const std::string& name) {
-  if (name == "auto") return render::gl_gpu_available() ? HessianBackend::Gl : HessianBackend::Cpu;
-  return hessian_backend_from(name, "--backend");
-}
+HessianBackend resolve_backend(const std::string& name) { return hessian_backend_from(name, "--backend"); }
 
 }  // namespace stenomap::cli

@@ -13,7 +13,7 @@ namespace stenomap::cli {
 
 void add_backend_option(CLI::App* app, std::string& backend);
 
-// The backend `name` names, `auto` resolved as above (opening the EGL display once).
+// The backend `name` names, `auto` resolved as above (hessian_backend_from).
 HessianBackend resolve_backend(const std::string& name);
 
 }  // namespace stenomap::cli

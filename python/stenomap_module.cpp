@@ -165,12 +165,13 @@ py::list plugin_list(PluginKind kind) {
   return out;
 }
 
-Image run_measure(const std::string& name, const Image& image, const py::kwargs& kw) {
+Image run_measure(const std::string& name, const Image& image, const std::string& backend, const py::kwargs& kw) {
   const ParamSet p = resolved(PluginKind::Measure, name, kw);
   return translated([&] {
     require_finite(image.volume, "the image");
-    py::gil_scoped_release nogil;
     MeasureContext ctx;
+    ctx.backend = hessian_backend_from(backend, "backend");
+    py::gil_scoped_release nogil;
     return Image{make_measure(name, p)->run(image.volume, ctx)};
   });
 }
@@ -229,15 +230,17 @@ PYBIND11_MODULE(stenomap, m) {
   m.def("measures", [] { return plugin_list(PluginKind::Measure); },
         "The measure plugins with their declared parameters (as `stenomap list measures`)");
   m.def("phantoms", [] { return plugin_list(PluginKind::Phantom); }, "The built-in phantoms and suites");
-  m.def("measure", &run_measure, py::arg("name"), py::arg("image"),
-        "Run a measure plugin; keyword arguments are its declared parameters (checked as --set is)");
+  m.def("measure", &run_measure, py::arg("name"), py::arg("image"), py::kw_only(), py::arg("backend") = "cpu",
+        "Run a measure plugin; keyword arguments are its declared parameters (checked as --set is); backend: cpu, gl or auto "
+        "(where the Hessian engine runs, as the CLI's --backend)");
   m.def("stenosis_map",
-        [](const Image& image, const std::string& measure, const py::kwargs& kw) {
+        [](const Image& image, const std::string& measure, const std::string& backend, const py::kwargs& kw) {
           if (measure != "lumen_profile" && measure != "stenosis_map" && measure != "stenosis_map_published")
             throw py::value_error("measure: expected lumen_profile, stenosis_map or stenosis_map_published, as `stenomap map`");
-          return run_measure(measure, image, kw);
+          return run_measure(measure, image, backend, kw);
         },
-        py::arg("image"), py::arg("measure") = "lumen_profile", "The stenosis map of `stenomap map` (default: lumen_profile)");
+        py::arg("image"), py::arg("measure") = "lumen_profile", py::kw_only(), py::arg("backend") = "cpu",
+        "The stenosis map of `stenomap map` (default: lumen_profile); backend: cpu, gl or auto");
   m.def("lesions",
         [](const Image& image, const py::kwargs& kw) {
           const LumenProfileParams p = translated([&] { return LumenProfileParams::from(resolved(PluginKind::Measure, "lumen_profile", kw)); });

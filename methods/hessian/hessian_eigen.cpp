@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "framework/render/gl_compute.h"
 #include "framework/util/error.h"
 #include "methods/hessian/gaussian_kernels.h"
 #include "methods/hessian/gl_hessian_eigen.h"
@@ -194,7 +195,8 @@ void lambda1_gradient(const float* L, int64_t e0, int64_t e1, int64_t z0, int64_
 HessianBackend hessian_backend_from(const std::string& name, const char* key) {
   if (name == "cpu") return HessianBackend::Cpu;
   if (name == "gl") return HessianBackend::Gl;
-  throw usage_error(key, "expected cpu or gl, got '" + name + "'");
+  if (name == "auto") return render::gl_gpu_available() ? HessianBackend::Gl : HessianBackend::Cpu;
+  throw usage_error(key, "expected cpu, gl or auto, got '" + name + "'");
 }
 
 const char* to_string(HessianBackend b) { return b == HessianBackend::Gl ? "gl" : "cpu"; }

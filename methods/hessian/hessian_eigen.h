@@ -30,7 +30,9 @@ namespace stenomap {
 // (gl_hessian_eigen.h) on the headless EGL context, a GPU's or llvmpipe's.
 enum class HessianBackend { Cpu, Gl };
 
-// "cpu" or "gl"; anything else is a usage error naming `key`.
+// "cpu", "gl", or "auto": gl when EGL finds a GPU that offers OpenGL 4.5, else cpu
+// (Mesa's llvmpipe runs the GL path, more slowly than the CPU engine, so auto never
+// picks it). Anything else is a usage error naming `key`.
 HessianBackend hessian_backend_from(const std::string& name, const char* key = "backend");
 const char* to_string(HessianBackend b);
 

@@ -44,6 +44,16 @@ def test_map_voxels_equal_stenomap_map(phantom_dir, tmp_path, measure):
     assert np.array_equal(ours.array, stenomap.read(str(tmp_path / "map.mha")).array)
 
 
+def test_backend_gl_gives_the_cpu_map(phantom_dir):
+    ct = stenomap.read(str(phantom_dir / "three_stenoses.mha"))
+    cpu = stenomap.stenosis_map(ct, measure="stenosis_map", backend="cpu")
+    gl = stenomap.stenosis_map(ct, measure="stenosis_map", backend="gl")
+    assert np.abs(cpu.array - gl.array).max() < 1e-3
+    assert np.array_equal(cpu.array > 0.3, gl.array > 0.3)
+    with pytest.raises(ValueError, match="expected cpu, gl or auto"):
+        stenomap.measure("constriction", ct, backend="cuda")
+
+
 def test_score_fields_equal_stenomap_score(phantom_dir, tmp_path):
     ct = stenomap.read(str(phantom_dir / "three_stenoses.mha"))
     truth = stenomap.read(str(phantom_dir / "three_stenoses.truth.mha"))

@@ -127,5 +127,5 @@ TEST_CASE("the GL engine refuses what the CPU engine refuses", "[hessian][gl]") 
   o.gpu_bytes = 1000;  // not even one slice with its halo
   CHECK_THROWS_WITH(compute_eigen_fields(v, o), Catch::Contains("GPU budget"));
   CHECK(hessian_backend_from("gl") == HessianBackend::Gl);
-  CHECK_THROWS_WITH(hessian_backend_from("cuda"), Catch::Contains("expected cpu or gl"));
+  CHECK_THROWS_WITH(hessian_backend_from("cuda"), Catch::Contains("expected cpu, gl or auto"));
 }
