@@ -4,6 +4,8 @@
 
 #include "framework/registry/registry.h"
 #include "methods/hessian/eigen_source.h"
+#include "methods/hessian/gl_hessian_eigen.h"
+#include "methods/measures/eigen_measures_glsl.h"
 #include "methods/measures/measure.h"
 #include "methods/measures/stenosis_map.h"
 
@@ -29,6 +31,15 @@ class Constriction : public Measure {
     for (double k : params_.stenosis.scales) {
       HessianOptions h = params_.stenosis_hessian(k);
       h.backend = ctx.backend;
+      if (h.backend == HessianBackend::Gl && !ctx.cache) {  // the constriction on the GPU too
+        const size_t slice = static_cast<size_t>(image.nx() * image.ny());
+        gl_for_each_measure_slab(image.geometry(), input, h, constriction_measure_glsl(params_.stenosis.constriction),
+                                 [&](int64_t z0, int64_t z1, const float* v) {
+                                   float* o = out.data() + static_cast<size_t>(z0) * slice;
+                                   for (size_t i = 0; i < static_cast<size_t>(z1 - z0) * slice; ++i) o[i] = std::max(o[i], v[i]);
+                                 });
+        continue;
+      }
       const auto fields = eigen_fields(image, h, params_.pre.tag(), input, ctx.cache);
       const EigenFields& f = *fields;
       for (size_t i = 0; i < out.voxels(); ++i)

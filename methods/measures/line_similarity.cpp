@@ -1,6 +1,8 @@
 // line_similarity (eq. 3.3-3.6): the tube-detection pass alone, or one of its terms.
 #include "framework/registry/registry.h"
 #include "methods/hessian/eigen_source.h"
+#include "methods/hessian/gl_hessian_eigen.h"
+#include "methods/measures/eigen_measures_glsl.h"
 #include "methods/measures/measure.h"
 #include "methods/measures/stenosis_map.h"
 
@@ -24,9 +26,17 @@ class LineSimilarity : public Measure {
     HessianOptions h = params_.vessel_hessian();
     h.gradient = h.gradient || output_ == "G_lambda1";
     h.backend = ctx.backend;
+    Volume<float> out = image.like<float>();
+    if (output_ == "line" && h.backend == HessianBackend::Gl && !ctx.cache) {  // the line test on the GPU too
+      const size_t slice = static_cast<size_t>(image.nx() * image.ny());
+      gl_for_each_measure_slab(image.geometry(), preprocessed_slices(image, params_.pre), h, line_measure_glsl(params_.vessel.line),
+                               [&](int64_t z0, int64_t z1, const float* v) {
+                                 std::copy(v, v + static_cast<size_t>(z1 - z0) * slice, out.data() + static_cast<size_t>(z0) * slice);
+                               });
+      return out;
+    }
     const auto fields = eigen_fields(image, h, params_.pre.tag(), preprocessed_slices(image, params_.pre), ctx.cache);
     const EigenFields& f = *fields;
-    Volume<float> out = image.like<float>();
     const LineThresholds& t = params_.vessel.line;
     for (size_t i = 0; i < out.voxels(); ++i) {
       const float l1 = f.l1[i], l2 = f.l2[i], l3 = f.l3[i], g = h.gradient ? f.g[i] : 0.f;
