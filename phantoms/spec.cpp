@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -357,6 +358,7 @@ std::vector<Scene> parse_spec_unguarded(const YamlReader& r, const std::string& 
 }  // namespace
 
 std::vector<Scene> load_spec(const std::string& path, uint64_t seed) {
+  if (std::filesystem::is_directory(path)) throw usage_error(path, "is a directory, expected a phantom spec YAML, a built-in phantom or a suite");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw usage_error(path, "cannot read phantom spec (no such file, or not a built-in phantom or suite)");
   std::stringstream ss;

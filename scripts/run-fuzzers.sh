@@ -9,7 +9,7 @@ build=${1:?usage: run-fuzzers.sh <build-dir> <seconds> [harness ...]}
 seconds=${2:?seconds per harness}
 shift 2
 harnesses=("$@")
-[ ${#harnesses[@]} -eq 0 ] && harnesses=(experiment image_header segment_grades paraview_preset phantom_spec view_state)
+[ ${#harnesses[@]} -eq 0 ] && harnesses=(experiment image_header segment_grades paraview_preset phantom_spec view_state figure)
 found=0
 for h in "${harnesses[@]}"; do
   bin="$build/bin/fuzz_$h"

@@ -9,6 +9,7 @@
 
 #include "framework/io/image_io.h"
 #include "framework/render/cpr_reading.h"
+#include "framework/render/figure_file.h"
 #include "framework/render/mpr.h"
 #include "framework/render/render_panel.h"
 #include "framework/render/scene_inputs.h"
@@ -47,70 +48,50 @@ struct Loaded {
   }
 };
 
-Image render_panel(const FigureReader& r, const YAML::Node& p, const std::string& yaml_dir, const FigureRun& run,
-                   Backend backend, std::array<int, 2> size, Loaded& loaded, std::map<Backend, std::unique_ptr<Renderer>>& renderers) {
+Image render_panel(const FigureReader& r, const FigurePanel& fp, const RenderPanel* panel, const FigureRun& run, Backend backend,
+                   Loaded& loaded, std::map<Backend, std::unique_ptr<Renderer>>& renderers, int panel_height) {
   const std::string data = run.data_dir;
-  const std::string volume_path = resolve(data, r.scalar<std::string>(p, "volume", "", "a path"));
-  const Volume<float>& volume = r.scalar<bool>(p, "volume_is_map", false, "true or false")
-                                    ? loaded.unit_map(volume_path)
-                                    : loaded.volume(volume_path);
+  const YAML::Node& p = fp.node;
+  const std::string volume_path = resolve(data, fp.volume);
+  const Volume<float>& volume = fp.volume_is_map ? loaded.unit_map(volume_path) : loaded.volume(volume_path);
   std::optional<Volume<float>> map;
-  if (p["map"]) map = loaded.map(resolve(data, r.scalar<std::string>(p, "map", "", "a path")), volume.geometry());
+  if (!fp.map.empty()) map = loaded.map(resolve(data, fp.map), volume.geometry());
 
-  const std::string kind = r.scalar<std::string>(p, "kind", "render", "render, mpr or cpr");
-  if (kind == "cpr") {  // the reading montage of `stenomap cpr`, at its own size
-    const LesionReading reading = read_lesion_files(resolve(data, r.scalar<std::string>(p, "lesions", "", "a path")));
+  if (fp.kind == "cpr") {  // the reading montage of `stenomap cpr`, at its own size
+    const LesionReading reading = read_lesion_files(resolve(data, fp.lesions));
     std::vector<int> ids;
     try {
-      ids = chosen_branches(reading, r.scalar<std::string>(p, "branch", "all", "all or a branch id"), "branch");
+      ids = chosen_branches(reading, fp.branch, "branch");
     } catch (const Error& e) {
       r.fail(p["branch"] ? p["branch"] : p, "branch", e.reason());
     }
-    CprOptions o;
-    o.window = r.scalar<double>(p, "window", o.window, "a window width in HU");
-    o.level = r.scalar<double>(p, "level", o.level, "a level in HU");
-    o.pixel_mm = r.scalar<double>(p, "pixel_mm", o.pixel_mm, "mm per pixel along the vessel");
-    o.half_width_mm = r.scalar<double>(p, "half_width_mm", o.half_width_mm, "mm on each side of the centreline");
-    if (!(o.pixel_mm >= 0.02 && o.pixel_mm <= 5)) r.fail(p["pixel_mm"], "pixel_mm", "expected 0.02 to 5 mm per pixel");
-    if (!(o.half_width_mm >= 1 && o.half_width_mm <= 50)) r.fail(p["half_width_mm"], "half_width_mm", "expected 1 to 50 mm");
+    CprOptions o = fp.cpr;
     o.map = map;
     return render_cpr_montage(volume, reading, ids, o);
   }
-  if (kind == "mpr") {
-    MprOptions o;
-    auto at = r.numbers(p, "at", {-1, -1, -1}, 3);
-    for (int a = 0; a < 3; ++a) o.at[a] = int64_t(at[a]);
-    o.window = r.scalar<double>(p, "window", o.window, "a window width in HU");
-    o.level = r.scalar<double>(p, "level", o.level, "a level in HU");
-    if (p["roi"]) {
-      auto roi = r.numbers(p, "roi", {}, 6);
-      o.roi = std::array<int64_t, 6>{};
-      for (int i = 0; i < 6; ++i) (*o.roi)[i] = int64_t(roi[i]);
-    }
+  if (fp.kind == "mpr") {
+    MprOptions o = fp.mpr;
     o.map = map;
     o.map_style = MprOptions::MapStyle::Degree;
-    o.pixel_mm = mpr_pixel_for_height(volume.geometry(), size[1]);
+    o.pixel_mm = mpr_pixel_for_height(volume.geometry(), panel_height);
     return render_mpr(volume, o);
   }
 
-  RenderPanel panel = read_render_panel(r, p, yaml_dir, data, size);
   RenderScene scene;
   scene.intensity = volume;
-  scene.tf = panel.tf;
+  scene.tf = panel->tf;
   ClassificationInputs inputs;
   inputs.stenosis_map = map;
-  if (!panel.selection.empty()) inputs.selection = loaded.selection(panel.selection);
+  if (!panel->selection.empty()) inputs.selection = loaded.selection(panel->selection);
   try {
-    scene.strategy = make_strategy(panel.strategy, panel.assignments(), inputs);
+    scene.strategy = make_strategy(panel->strategy, panel->assignments(), inputs);
   } catch (const Error& e) {
     r.fail(p["strategy"] ? p["strategy"] : p, "strategy", e.what());
   }
-  const ViewSettings& view = panel.view;
-
   auto& renderer = renderers[backend];
   if (!renderer) renderer = make_renderer(backend);
   renderer->load(scene);
-  return renderer->render(view);
+  return renderer->render(panel->view);
 }
 
 }  // namespace
@@ -141,51 +122,37 @@ Image compose_panels(const std::vector<Image>& panels, const std::vector<std::st
 
 std::string render_figure(const std::string& yaml_path, const std::string& out_dir, const FigureRun& run) {
   FigureReader r(yaml_path);
-  const YAML::Node root = r.load("figure");
-  // `view` holds what `stenomap view` saves besides its 3D panel; a figure ignores it.
-  r.keys(root, "figure", {"title", "panel_size", "backend", "panels", "view"});
-  auto size = r.numbers(root, "panel_size", {320, 320}, 2);
-  if (size[0] < 8 || size[1] < 8 || size[0] > 8192 || size[1] > 8192)
-    r.fail(root["panel_size"], "panel_size", "expected a width and height between 8 and 8192 pixels");
+  // The whole file is read and checked, render panels' presets included, before the
+  // first volume is read.
+  const FigureFile file = read_figure_file(r);
   Backend backend = run.backend.value_or(Backend::Cpu);
-  if (!run.backend && root["backend"]) {
+  if (!run.backend && !file.backend.empty()) {
     try {
-      backend = parse_backend(r.scalar<std::string>(root, "backend", "cpu", "gl or cpu"));
+      backend = parse_backend(file.backend);
     } catch (const Error& e) {
-      r.fail(root["backend"], "backend", e.reason());
+      r.fail(file.root["backend"], "backend", e.reason());
     }
   }
-  const YAML::Node panels = root["panels"];
-  if (!panels || !panels.IsSequence() || panels.size() == 0) r.fail(root, "panels", "expected a list of panels");
-
   const std::string yaml_dir = fs::path(yaml_path).parent_path().string();
+  std::vector<std::optional<RenderPanel>> settings;
+  for (const FigurePanel& fp : file.panels)
+    settings.push_back(fp.kind == "render" ? std::optional(read_render_panel(r, fp.node, yaml_dir, run.data_dir, file.panel_size))
+                                           : std::nullopt);
+
   Loaded loaded;
   std::map<Backend, std::unique_ptr<Renderer>> renderers;
   std::vector<Image> images;
   std::vector<std::string> captions;
-  // The whole file is checked before the first panel renders.
-  for (size_t i = 0; i < panels.size(); ++i) {
-    const YAML::Node p = panels[i];
-    std::vector<std::string> allowed{"caption", "kind", "at", "window", "level", "roi", "lesions", "branch", "half_width_mm", "pixel_mm"};
-    allowed.insert(allowed.end(), render_panel_keys().begin(), render_panel_keys().end());
-    r.keys(p, fmt::format("panels[{}]", i), allowed);
-    auto kind = r.scalar<std::string>(p, "kind", "render", "render, mpr or cpr");
-    if (kind != "render" && kind != "mpr" && kind != "cpr")
-      r.fail(p["kind"], "kind", fmt::format("expected render, mpr or cpr, found '{}'", kind));
-    if (kind == "cpr" && !p["lesions"]) r.fail(p, fmt::format("panels[{}].lesions", i), "missing: the lesions.json of `stenomap lesions`");
-    if (!p["volume"]) r.fail(p, fmt::format("panels[{}].volume", i), "missing: the intensity volume of the panel");
-    if (kind == "render" && !p["tf"]) r.fail(p, fmt::format("panels[{}].tf", i), "missing: a ParaView preset for the 1-D TF");
-  }
-  for (size_t i = 0; i < panels.size(); ++i) {
-    const YAML::Node p = panels[i];
-    captions.push_back(r.scalar<std::string>(p, "caption", "", "a caption"));
-    images.push_back(render_panel(r, p, yaml_dir, run, backend, {int(size[0]), int(size[1])}, loaded, renderers));
+  for (size_t i = 0; i < file.panels.size(); ++i) {
+    captions.push_back(file.panels[i].caption);
+    images.push_back(render_panel(r, file.panels[i], settings[i] ? &*settings[i] : nullptr, run, backend, loaded, renderers,
+                                  file.panel_size[1]));
   }
   ensure_directory(out_dir);
   std::string out = (fs::path(out_dir) / (fs::path(yaml_path).stem().string() + ".png")).string();
-  write_png(compose_panels(images, captions, r.scalar<std::string>(root, "title", "", "a title")), out);
+  write_png(compose_panels(images, captions, file.title), out);
   nlohmann::json config{{"figure", fs::absolute(yaml_path).string()}, {"data", fs::absolute(run.data_dir).string()},
-                        {"backend", to_string(backend)}, {"yaml", YAML::Dump(root)}};
+                        {"backend", to_string(backend)}, {"yaml", YAML::Dump(file.root)}};
   write_result_json(out + ".json", {{"image", out}, {"captions", captions}}, config);
   return out;
 }

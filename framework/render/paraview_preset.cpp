@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -63,6 +64,8 @@ TransferFunction1D from_json(const json& preset, const std::string& path) {
 }  // namespace
 
 TransferFunction1D read_paraview_preset(const std::string& path, const std::string& name) {
+  // A folder opens as a stream and then fails on the first read, outside json::parse.
+  if (std::filesystem::is_directory(path)) throw runtime_error(path, "is a directory, expected a ParaView JSON colormap preset");
   std::ifstream in(path);
   if (!in) throw runtime_error(path, "no such file (expected a ParaView JSON colormap preset)");
   json doc;

@@ -72,6 +72,11 @@ TEST_CASE("every bad input gives one clear error line, a non-zero exit and no ou
   const std::vector<BadInput> cases{
       {"missing file", "info " + d + "/nope.mha", 1, d + "/nope.mha: no such file"},
       {"directory given as a file", "info " + d + "/folder", 1, "is a directory without a DICOM series"},
+      // fuzz_figure's finding: a folder opened as a preset failed on its first read,
+      // outside the JSON parser, as "internal: basic_filebuf::underflow error".
+      {"directory given as a TF preset", "render " + d + "/short_stream.mha --tf " + d + "/folder -o " + d + "/out.png", 1,
+       "folder: is a directory, expected a ParaView JSON colormap preset"},
+      {"directory given as a phantom spec", "phantom " + d + "/folder -o " + d + "/out", 2, "is a directory, expected a phantom spec"},
       {"empty file", "info " + d + "/empty.mha", 1, "empty.mha: empty file"},
       {"truncated .mha", "convert " + d + "/truncated.mha " + d + "/out.mha", 1, "truncated.mha: truncated: the header promises 4000 bytes"},
       {"unknown extension", "info " + d + "/image.xyz", 1, "unknown image extension '.xyz'"},
@@ -177,6 +182,19 @@ TEST_CASE("the fuzzers' findings stay fixed: each kept input is one clean error 
     }
     CHECK(count >= 2);
   };
+  // Figures, through `stenomap figure`: one error line, never an internal one.
+  size_t figures = 0;
+  test::TempDir out;
+  for (const auto& e : std::filesystem::directory_iterator(root / "figure")) {
+    ++figures;
+    auto r = test::run_cli("figure " + e.path().string() + " --data " + out.path.string() + " -o " + (out / "fig"));
+    INFO(e.path() << ": " << r.output);
+    CHECK(r.exit_code != 0);
+    CHECK(r.output.rfind("stenomap: error: ", 0) == 0);
+    CHECK(r.output.find("internal") == std::string::npos);
+    CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+  }
+  CHECK(figures >= 1);
   replay("segment_grades", [](const std::string& p) { eval::read_segment_grades(p); });
   replay("paraview_preset", [](const std::string& p) { render::read_paraview_preset(p); });
 }

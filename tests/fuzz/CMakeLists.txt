@@ -22,5 +22,6 @@ set(render_yaml ${root}/framework/render/render_panel.cpp ${root}/framework/rend
     ${root}/framework/render/transfer_function.cpp ${root}/framework/render/paraview_preset.cpp)
 stenomap_fuzzer(view_state SOURCES ${root}/viewer/view_state.cpp ${root}/viewer/script.cpp ${render_yaml}
                 LIBS stenomap_volume stenomap_registry yaml-cpp)
+stenomap_fuzzer(figure SOURCES ${root}/framework/render/figure_file.cpp ${render_yaml} LIBS stenomap_volume stenomap_registry yaml-cpp)
 stenomap_fuzzer(paraview_preset SOURCES ${root}/framework/render/paraview_preset.cpp ${root}/framework/render/transfer_function.cpp
                 LIBS stenomap_volume)

@@ -96,6 +96,18 @@ TEST_CASE("a figure is checked whole before the first panel renders") {
   CHECK_THROWS_WITH(render_figure(yaml, f.dir / "out", f.run()), Catch::Contains("fig.yaml:4") && Catch::Contains("panels[1].volume"));
   yaml = f.figure("panels:\n  - volume: volume.mha\n    kind: vr\n");
   CHECK_THROWS_WITH(render_figure(yaml, f.dir / "out", f.run()), Catch::Contains("expected render, mpr or cpr, found 'vr'"));
+  // A typed option of a later panel, and a later render panel's preset, are checked
+  // before the first panel's volume is read (it does not exist here).
+  yaml = f.figure("panels:\n  - volume: missing.mha\n    tf: lumen.json\n  - volume: volume.mha\n    kind: mpr\n    window: wide\n");
+  CHECK_THROWS_WITH(render_figure(yaml, f.dir / "out", f.run()), Catch::Contains("fig.yaml:6") && Catch::Contains("window"));
+  yaml = f.figure("panels:\n  - volume: missing.mha\n    tf: lumen.json\n  - volume: volume.mha\n    kind: cpr\n    lesions: l.json\n"
+                  "    pixel_mm: 9\n");
+  CHECK_THROWS_WITH(render_figure(yaml, f.dir / "out", f.run()), Catch::Contains("pixel_mm") && Catch::Contains("0.02 to 5"));
+  yaml = f.figure("panels:\n  - volume: missing.mha\n    tf: lumen.json\n  - volume: volume.mha\n    tf: no_preset.json\n");
+  CHECK_THROWS_WITH(render_figure(yaml, f.dir / "out", f.run()), Catch::Contains("no_preset.json"));
+  yaml = f.figure("panel_size: [.nan, 200]\npanels:\n  - volume: volume.mha\n    tf: lumen.json\n");
+  CHECK_THROWS_WITH(render_figure(yaml, f.dir / "out", f.run()), Catch::Contains("panel_size"));
+  CHECK_FALSE(std::filesystem::exists(f.dir / "out/fig.png"));
 }
 
 TEST_CASE("a figure panel with a missing volume or a bad strategy parameter names it") {
