@@ -98,6 +98,10 @@ void EglContext::make_current() {
     fail("could not make the OpenGL context current");
 }
 
+void EglContext::release_current() {
+  eglMakeCurrent(static_cast<EGLDisplay>(display_), EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+}
+
 std::string EglContext::renderer() const {
   return fmt::format("OpenGL {}, {}", reinterpret_cast<const char*>(glGetString(GL_VERSION)),
                      reinterpret_cast<const char*>(glGetString(GL_RENDERER)));

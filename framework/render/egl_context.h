@@ -25,6 +25,7 @@ class EglContext {
   EglContext& operator=(const EglContext&) = delete;
 
   void make_current();
+  void release_current();  // current on no thread (so that another thread may make it current)
   std::string renderer() const;  // "OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (LLVM 15.0.6, 256 bits)"
 
  private:

@@ -54,7 +54,7 @@ struct GlCompute::State {
 
 GlCompute::GlCompute() : state_(std::make_unique<State>()) {
   // The creating thread leaves the context free for whichever thread locks it next.
-  eglMakeCurrent(eglGetCurrentDisplay(), EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  state_->context.release_current();
 }
 
 GlCompute::~GlCompute() = default;
@@ -70,11 +70,15 @@ GlCompute& GlCompute::shared() {
   return *instance;
 }
 
-std::unique_lock<std::mutex> GlCompute::lock() {
+GlCompute::Lease GlCompute::lock() {
   std::unique_lock<std::mutex> l(mutex_);
   state_->context.make_current();
-  return l;
+  return Lease(this, std::move(l));
 }
+
+void GlCompute::Lease::Release::operator()(GlCompute* gl) const { gl->state_->context.release_current(); }
+
+GlCompute::Lease::~Lease() = default;
 
 unsigned GlCompute::program(const std::string& source) {
   auto it = state_->programs.find(source);

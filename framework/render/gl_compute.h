@@ -42,8 +42,24 @@ class GlCompute {
   // when there is no EGL or no OpenGL 4.5 here.
   static GlCompute& shared();
 
-  // Makes the context current on this thread for the life of the returned lock.
-  std::unique_lock<std::mutex> lock();
+  // The context, current on this thread for the life of the lease: one thread at a
+  // time, and released (current on none) before the next thread takes it.
+  class Lease {
+   public:
+    Lease(Lease&&) = default;
+    ~Lease();
+
+   private:
+    friend class GlCompute;
+    Lease(GlCompute* owner, std::unique_lock<std::mutex> lock) : lock_(std::move(lock)), owner_(owner) {}
+    struct Release {
+      void operator()(GlCompute* gl) const;
+    };
+    // Destroyed in reverse order: the context is let go (owner_) before the mutex.
+    std::unique_lock<std::mutex> lock_;
+    std::unique_ptr<GlCompute, Release> owner_;
+  };
+  Lease lock();
 
   // The linked compute program of `source` (compiled on first use, then cached).
   unsigned program(const std::string& source);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <thread>
 
 #include "methods/hessian/hessian_eigen.h"
 
@@ -128,4 +129,21 @@ TEST_CASE("the GL engine refuses what the CPU engine refuses", "[hessian][gl]") 
   CHECK_THROWS_WITH(compute_eigen_fields(v, o), Catch::Contains("GPU budget"));
   CHECK(hessian_backend_from("gl") == HessianBackend::Gl);
   CHECK_THROWS_WITH(hessian_backend_from("cuda"), Catch::Contains("expected cpu, gl or auto"));
+}
+
+TEST_CASE("the GL engine serves several threads, one at a time, each getting its own fields", "[hessian][gl]") {
+  // The shared context is current on one thread at a time and let go after each call:
+  // without that, a second thread's eglMakeCurrent fails (EGL_BAD_ACCESS).
+  const Volume<float> a = scene({24, 20, 16}, {0.4, 0.4, 0.5}, 7), b = scene({24, 20, 16}, {0.4, 0.4, 0.5}, 8);
+  HessianOptions o;
+  o.sigma_mm = 0.6;
+  o.window = 9;
+  o.intensity_scale = 1.0 / 4096;
+  const EigenFields cpu_a = compute_eigen_fields(a, o), cpu_b = compute_eigen_fields(b, o);
+  o.backend = HessianBackend::Gl;
+  std::vector<EigenFields> out(4);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) threads.emplace_back([&, t] { out[t] = compute_eigen_fields(t % 2 ? b : a, o); });
+  for (auto& t : threads) t.join();
+  for (int t = 0; t < 4; ++t) CHECK(worst_relative(t % 2 ? cpu_b : cpu_a, out[t]) < 1e-4);
 }
