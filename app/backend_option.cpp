@@ -8,6 +8,6 @@ void add_backend_option(CLI::App* app, std::string& backend) {
       ->check(CLI::IsMember({"auto", "cpu", "gl"}));
 }
 
-HessianBackend resolve_backend(const std::string& name) { return hessian_backend_from(name, "--backend"); }
+ComputeBackend resolve_backend(const std::string& name) { return compute_backend_from(name, "--backend"); }
 
 }  // namespace stenomap::cli

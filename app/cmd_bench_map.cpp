@@ -45,7 +45,7 @@ Command bench_map_command(CLI::App& parent) {
             const Volume<float>& image = data.front().image;
             const size_t rss_before = peak_rss_bytes();
             ParamSet params = Registry::instance().resolve(PluginKind::Measure, o->measure, {});
-            auto timed = [&](HessianBackend backend, Volume<float>& map) {
+            auto timed = [&](ComputeBackend backend, Volume<float>& map) {
               MeasureContext ctx;
               ctx.backend = backend;
               auto t0 = std::chrono::steady_clock::now();
@@ -53,7 +53,7 @@ Command bench_map_command(CLI::App& parent) {
               return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             };
             Volume<float> map;
-            const double secs = timed(HessianBackend::Cpu, map);
+            const double secs = timed(ComputeBackend::Cpu, map);
             const size_t rss = peak_rss_bytes();
             nlohmann::json r{{"size", o->size}, {"voxels", image.voxels()}, {"map_s", secs}, {"peak_rss_bytes", rss},
                              {"peak_rss_before_map_bytes", rss_before}};
@@ -70,10 +70,10 @@ Command bench_map_command(CLI::App& parent) {
               Geometry small = image.geometry();
               small.size = {24, 24, 24};
               MeasureContext warm;
-              warm.backend = HessianBackend::Gl;
+              warm.backend = ComputeBackend::Gl;
               make_measure(o->measure, params)->run(Volume<float>(small, -100.f), warm);  // compiles the shaders
               Volume<float> gl_map;
-              const double gl_secs = timed(HessianBackend::Gl, gl_map);
+              const double gl_secs = timed(ComputeBackend::Gl, gl_map);
               double diff = 0;
               for (size_t i = 0; i < map.voxels(); ++i) diff = std::max(diff, double(std::abs(map[i] - gl_map[i])));
               r["gl_map_s"] = gl_secs;

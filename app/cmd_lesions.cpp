@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "app/backend_option.h"
 #include "app/command.h"
 #include "framework/io/image_io.h"
 #include "framework/util/memory_budget.h"
@@ -24,7 +25,7 @@ Command lesions_command(CLI::App& parent) {
       "lesions", "Find coronary lesions with the lumen-profile detector: centrelines, lumen areas, reference diameters");
   set_example(app, "stenomap lesions ccta.nii.gz -o out/lesions.json --map out/map.mha --seed 12.5,-40,88");
   struct Opts {
-    std::string in, out, map;
+    std::string in, out, map, backend = "auto";
     std::vector<std::string> seeds, set;
   };
   auto o = std::make_shared<Opts>();
@@ -36,6 +37,7 @@ Command lesions_command(CLI::App& parent) {
   app->add_option("--seed", o->seeds, "A point on a coronary, x,y,z in mm (patient frame; repeatable)")
       ->type_name("X,Y,Z");
   add_set_option(app, o->set);
+  add_backend_option(app, o->backend);
   return {app, [o] {
             std::vector<std::string> set = o->set;
             if (!o->seeds.empty()) {
@@ -44,7 +46,8 @@ Command lesions_command(CLI::App& parent) {
               set.push_back("seeds_mm=" + all);
             }
             const ParamSet params = Registry::instance().resolve(PluginKind::Measure, "lumen_profile", set);
-            const LumenProfileParams p = LumenProfileParams::from(params);
+            LumenProfileParams p = LumenProfileParams::from(params);
+            p.mask.backend = resolve_backend(o->backend);
             check_memory_for(o->in, kMapBytesPerVoxel, "`stenomap lesions`");
             Volume<float> image = read_volume<float>(o->in);
             require_finite(image, o->in);
@@ -56,7 +59,8 @@ Command lesions_command(CLI::App& parent) {
             progress.finish();
             const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             if (!warning.empty()) r.notes.push_back(warning);
-            const nlohmann::json config{{"measure", "lumen_profile"}, {"params", params.to_json()}, {"input", o->in}};
+            const nlohmann::json config{{"measure", "lumen_profile"}, {"params", params.to_json()}, {"input", o->in},
+                                        {"backend", to_string(p.mask.backend)}};
             const std::filesystem::path dir = std::filesystem::path(o->out).parent_path();
             if (!dir.empty()) ensure_directory(dir.string());
             nlohmann::json doc = lesions_document(r);

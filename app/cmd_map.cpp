@@ -59,7 +59,7 @@ Command map_command(CLI::App& parent) {
             Volume<float> image = read_volume<float>(o->in);
             require_finite(image, o->in);
             if (const std::string w = hu_warning(image); !w.empty()) fmt::print(stderr, "stenomap: warning: {}: {}\n", o->in, w);
-            const HessianBackend backend = resolve_backend(o->backend);
+            const ComputeBackend backend = resolve_backend(o->backend);
             auto t0 = std::chrono::steady_clock::now();
             Progress progress("stenosis map", 1);
             MeasureContext ctx;

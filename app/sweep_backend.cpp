@@ -87,7 +87,7 @@ std::vector<DatasetSource> list_datasets(const DatasetSpec& spec, int64_t seed) 
 
 }  // namespace
 
-SweepBackend plugin_sweep_backend(const std::string& cache_dir, HessianBackend hessian) {
+SweepBackend plugin_sweep_backend(const std::string& cache_dir, ComputeBackend hessian) {
   SweepBackend b;
   b.list = list_datasets;
   b.make_cache = [cache_dir]() -> std::unique_ptr<DatasetCache> { return std::make_unique<EigenFieldCache>(cache_dir); };
@@ -114,7 +114,7 @@ SweepBackend plugin_sweep_backend(const std::string& cache_dir, HessianBackend h
 }
 
 SweepSummary run_experiment(const Experiment& ex, const SweepOptions& opt, const std::string& cache_dir,
-                            HessianBackend hessian) {
+                            ComputeBackend hessian) {
   SweepSummary s = run_sweep(ex, plugin_sweep_backend(cache_dir, hessian), opt);
   if (opt.dry_run) return s;
   auto rows = read_result_rows((fs::path(opt.out_dir) / "results.jsonl").string());

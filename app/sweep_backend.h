@@ -7,10 +7,10 @@
 namespace stenomap::cli {
 
 // cache_dir: where eigen fields are kept on disk between runs ("": memory only).
-SweepBackend plugin_sweep_backend(const std::string& cache_dir = "", HessianBackend hessian = HessianBackend::Cpu);
+SweepBackend plugin_sweep_backend(const std::string& cache_dir = "", ComputeBackend hessian = ComputeBackend::Cpu);
 
 // Runs an experiment into `opt.out_dir` and writes its table (table.md, table.csv).
 SweepSummary run_experiment(const Experiment& ex, const SweepOptions& opt, const std::string& cache_dir = "",
-                            HessianBackend hessian = HessianBackend::Cpu);
+                            ComputeBackend hessian = ComputeBackend::Cpu);
 
 }  // namespace stenomap::cli

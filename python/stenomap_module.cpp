@@ -170,7 +170,7 @@ Image run_measure(const std::string& name, const Image& image, const std::string
   return translated([&] {
     require_finite(image.volume, "the image");
     MeasureContext ctx;
-    ctx.backend = hessian_backend_from(backend, "backend");
+    ctx.backend = compute_backend_from(backend, "backend");
     py::gil_scoped_release nogil;
     return Image{make_measure(name, p)->run(image.volume, ctx)};
   });
@@ -242,8 +242,12 @@ PYBIND11_MODULE(stenomap, m) {
         py::arg("image"), py::arg("measure") = "lumen_profile", py::kw_only(), py::arg("backend") = "cpu",
         "The stenosis map of `stenomap map` (default: lumen_profile); backend: cpu, gl or auto");
   m.def("lesions",
-        [](const Image& image, const py::kwargs& kw) {
-          const LumenProfileParams p = translated([&] { return LumenProfileParams::from(resolved(PluginKind::Measure, "lumen_profile", kw)); });
+        [](const Image& image, const std::string& backend, const py::kwargs& kw) {
+          const LumenProfileParams p = translated([&] {
+            LumenProfileParams q = LumenProfileParams::from(resolved(PluginKind::Measure, "lumen_profile", kw));
+            q.mask.backend = compute_backend_from(backend, "backend");
+            return q;
+          });
           const nlohmann::json doc = translated([&] {
             py::gil_scoped_release nogil;
             const LumenProfileResult r = detect_lesions(image.volume, p);
@@ -260,7 +264,7 @@ PYBIND11_MODULE(stenomap, m) {
           });
           return json_to_python(doc);
         },
-        py::arg("image"),
+        py::arg("image"), py::kw_only(), py::arg("backend") = "cpu",
         "The lumen-profile detector's lesions.json as a dict: lesions (list of dicts), branches, notes, psf_sigma_mm, and "
         "centrelines (per branch: points_mm, radius_mm, arc_mm; patient frame)");
   m.def("phantom",

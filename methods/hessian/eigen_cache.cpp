@@ -59,7 +59,7 @@ std::shared_ptr<const EigenFields> EigenFieldCache::get(const Volume<float>& ima
                                                         const std::string& input_tag, const SliceProvider& input) {
   const std::string key = fmt::format("{}-s{:.6g}-w{}-n{}-i{:.9g}-g{}-{}{}", content_hash(image), opt.sigma_mm, opt.window,
                                       opt.scale_normalized ? 1 : 0, opt.intensity_scale, opt.gradient ? 1 : 0, input_tag,
-                                      opt.backend == HessianBackend::Gl ? "-gl" : "");
+                                      opt.backend == ComputeBackend::Gl ? "-gl" : "");
   {
     std::lock_guard lock(mutex_);
     auto it = memory_.find(key);

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <vector>
 
-#include "framework/render/gl_compute.h"
 #include "framework/util/error.h"
 #include "methods/hessian/gaussian_kernels.h"
 #include "methods/hessian/gl_hessian_eigen.h"
@@ -192,15 +191,6 @@ void lambda1_gradient(const float* L, int64_t e0, int64_t e1, int64_t z0, int64_
 
 }  // namespace
 
-HessianBackend hessian_backend_from(const std::string& name, const char* key) {
-  if (name == "cpu") return HessianBackend::Cpu;
-  if (name == "gl") return HessianBackend::Gl;
-  if (name == "auto") return render::gl_gpu_available() ? HessianBackend::Gl : HessianBackend::Cpu;
-  throw usage_error(key, "expected cpu, gl or auto, got '" + name + "'");
-}
-
-const char* to_string(HessianBackend b) { return b == HessianBackend::Gl ? "gl" : "cpu"; }
-
 SliceProvider slices_of(const Volume<float>& image) {
   return [&image](int64_t z, float* out) {
     const size_t slice = static_cast<size_t>(image.nx() * image.ny());
@@ -210,7 +200,7 @@ SliceProvider slices_of(const Volume<float>& image) {
 
 void for_each_eigen_slab(const Geometry& grid, const SliceProvider& input, const HessianOptions& opt,
                          const std::function<void(const EigenSlab&)>& consumer) {
-  if (opt.backend == HessianBackend::Gl) return gl_for_each_eigen_slab(grid, input, opt, consumer);
+  if (opt.backend == ComputeBackend::Gl) return gl_for_each_eigen_slab(grid, input, opt, consumer);
   if (opt.window < 3 || opt.window % 2 == 0)
     throw usage_error("window", "must be an odd number of voxels >= 3, got " + std::to_string(opt.window));
   if (!(opt.sigma_mm > 0)) throw usage_error("sigma", "must be > 0 mm");

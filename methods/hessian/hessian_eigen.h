@@ -22,19 +22,10 @@
 #include <memory>
 #include <string>
 
+#include "framework/render/compute_backend.h"
 #include "framework/volume/volume.h"
 
 namespace stenomap {
-
-// Where the engine runs: on the CPU (TBB, AVX2) or in OpenGL 4.5 compute shaders
-// (gl_hessian_eigen.h) on the headless EGL context, a GPU's or llvmpipe's.
-enum class HessianBackend { Cpu, Gl };
-
-// "cpu", "gl", or "auto": gl when EGL finds a GPU that offers OpenGL 4.5, else cpu
-// (Mesa's llvmpipe runs the GL path, more slowly than the CPU engine, so auto never
-// picks it). Anything else is a usage error naming `key`.
-HessianBackend hessian_backend_from(const std::string& name, const char* key = "backend");
-const char* to_string(HessianBackend b);
 
 struct HessianOptions {
   double sigma_mm = 1.0;
@@ -47,7 +38,7 @@ struct HessianOptions {
   // the first to the last active voxel of each row and are 0 elsewhere, and slices
   // without one are not filtered at all. Exact there; not combinable with `gradient`.
   const uint8_t* active = nullptr;
-  HessianBackend backend = HessianBackend::Cpu;
+  ComputeBackend backend = ComputeBackend::Cpu;
   int64_t gpu_bytes = 0;  // the GL backend's buffer budget per slab; 0 = 512 MB
 };
 

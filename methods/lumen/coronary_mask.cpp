@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "framework/volume/distance_transform.h"
+#include "framework/render/gl_gaussian_blur.h"
 #include "framework/volume/gaussian_blur.h"
 
 namespace stenomap {
@@ -46,7 +47,8 @@ CoronaryMask coronary_mask(const Volume<float>& ct, const IntensityModel& model,
   m.lumen = ct.like<uint8_t>();
   {
     Volume<float> smooth = ct.clone();
-    gaussian_blur(smooth, p.smooth_mm);
+    if (p.backend == ComputeBackend::Gl) render::gl_gaussian_blur(smooth, p.smooth_mm);
+    else gaussian_blur(smooth, p.smooth_mm);
     for (size_t i = 0; i < ct.voxels(); ++i) m.lumen[i] = smooth[i] >= model.threshold_hu;
   }
 

@@ -12,12 +12,14 @@
 #include <vector>
 
 #include "framework/volume/volume.h"
+#include "framework/render/compute_backend.h"
 #include "methods/lumen/intensity_model.h"
 
 namespace stenomap {
 
 struct CoronaryMaskParams {
   double max_diameter_mm = 0, min_component_mm3 = 0, smooth_mm = 0;
+  ComputeBackend backend = ComputeBackend::Cpu;  // where the smoothing before the threshold runs
 };
 
 struct CoronaryMask {

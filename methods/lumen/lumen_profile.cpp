@@ -253,7 +253,11 @@ namespace {
 class LumenProfileMeasure : public Measure {
  public:
   explicit LumenProfileMeasure(const ParamSet& s) : p_(LumenProfileParams::from(s)) {}
-  Volume<float> run(const Volume<float>& image, MeasureContext&) const override { return detect_lesions(image, p_).map; }
+  Volume<float> run(const Volume<float>& image, MeasureContext& ctx) const override {
+    LumenProfileParams p = p_;
+    p.mask.backend = ctx.backend;
+    return detect_lesions(image, p).map;
+  }
 
  private:
   LumenProfileParams p_;

@@ -31,7 +31,7 @@ class Constriction : public Measure {
     for (double k : params_.stenosis.scales) {
       HessianOptions h = params_.stenosis_hessian(k);
       h.backend = ctx.backend;
-      if (h.backend == HessianBackend::Gl && !ctx.cache) {  // the constriction on the GPU too
+      if (h.backend == ComputeBackend::Gl && !ctx.cache) {  // the constriction on the GPU too
         const size_t slice = static_cast<size_t>(image.nx() * image.ny());
         gl_for_each_measure_slab(image.geometry(), input, h, constriction_measure_glsl(params_.stenosis.constriction),
                                  [&](int64_t z0, int64_t z1, const float* v) {

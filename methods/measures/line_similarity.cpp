@@ -27,7 +27,7 @@ class LineSimilarity : public Measure {
     h.gradient = h.gradient || output_ == "G_lambda1";
     h.backend = ctx.backend;
     Volume<float> out = image.like<float>();
-    if (output_ == "line" && h.backend == HessianBackend::Gl && !ctx.cache) {  // the line test on the GPU too
+    if (output_ == "line" && h.backend == ComputeBackend::Gl && !ctx.cache) {  // the line test on the GPU too
       const size_t slice = static_cast<size_t>(image.nx() * image.ny());
       gl_for_each_measure_slab(image.geometry(), preprocessed_slices(image, params_.pre), h, line_measure_glsl(params_.vessel.line),
                                [&](int64_t z0, int64_t z1, const float* v) {

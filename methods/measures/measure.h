@@ -12,17 +12,16 @@
 #include <string>
 
 #include "framework/registry/parameter.h"
+#include "framework/render/compute_backend.h"
 #include "framework/volume/volume.h"
 
 namespace stenomap {
 
 class EigenFieldCache;
 
-enum class HessianBackend;
-
 struct MeasureContext {
-  EigenFieldCache* cache = nullptr;  // optional
-  HessianBackend backend{};          // where the Hessian engine runs (HessianBackend::Cpu = 0)
+  EigenFieldCache* cache = nullptr;                 // optional
+  ComputeBackend backend = ComputeBackend::Cpu;     // where per-voxel compute runs
 };
 
 class Measure {

@@ -128,7 +128,7 @@ void line_mask_of(const float* __restrict l1, const float* __restrict l2, const 
 }  // namespace
 
 StenosisMapResult compute_stenosis_map(const Volume<float>& image, const StenosisMapParams& P, EigenFieldCache* cache,
-                                       HessianBackend backend) {
+                                       ComputeBackend backend) {
   StenosisMapResult out;
   const size_t slice = static_cast<size_t>(image.nx() * image.ny());
   Preprocessing vessel_pre = P.pre;
@@ -138,7 +138,7 @@ StenosisMapResult compute_stenosis_map(const Volume<float>& image, const Stenosi
 
   // Pass 1, eq. 3.3: tube detection -> line mask. On the GL engine without a cache the
   // line test runs on the GPU too (eigen_measures_glsl.h) and only the mask comes back.
-  const bool gpu_measures = backend == HessianBackend::Gl && !cache;
+  const bool gpu_measures = backend == ComputeBackend::Gl && !cache;
   out.line_mask = image.like<uint8_t>(0);
   uint8_t* lm = out.line_mask.data();
   HessianOptions vessel = P.vessel_hessian();

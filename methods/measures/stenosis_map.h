@@ -63,7 +63,7 @@ struct StenosisMapResult {
 // With a cache, eigen fields are taken from (and left in) it; without, the passes
 // stream through slabs and keep ~6 bytes per voxel beyond the input.
 StenosisMapResult compute_stenosis_map(const Volume<float>& image, const StenosisMapParams& params,
-                                       EigenFieldCache* cache = nullptr, HessianBackend backend = HessianBackend::Cpu);
+                                       EigenFieldCache* cache = nullptr, ComputeBackend backend = ComputeBackend::Cpu);
 
 // Declared parameters, shared by the stenosis_map, line_similarity and constriction
 // plugins. `published` selects the literal defaults of the dissertation.

@@ -1,5 +1,5 @@
-// --backend through the binary: gl gives the CPU's map (to float rounding) and says so
-// in the sidecar; auto is cpu without a GPU; a wrong name is one clear error.
+// --backend through the binary: gl gives the CPU's map and lesions (to float rounding)
+// and says so in the sidecar; auto is cpu without a GPU; a wrong name is one clear error.
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
@@ -29,6 +29,15 @@ TEST_CASE("map --backend gl equals --backend cpu and records the backend in its 
   CHECK(backend_of("gl") == "gl");
   CHECK(backend_of("cpu") == "cpu");
   CHECK(backend_of("auto") == (render::gl_gpu_available() ? "gl" : "cpu"));
+
+  // The lumen detector: its mask's smoothing on the GPU, the same lesions.
+  for (const char* backend : {"cpu", "gl"})
+    REQUIRE(test::run_cli("--quiet lesions " + ct + " --backend " + backend + " -o " + (t / (std::string(backend) + ".lesions.json"))).exit_code == 0);
+  const auto cpu_lesions = nlohmann::json::parse(test::read_file(t / "cpu.lesions.json"))["lesions"];
+  const auto gl_lesions = nlohmann::json::parse(test::read_file(t / "gl.lesions.json"))["lesions"];
+  CHECK(cpu_lesions.size() == 3);
+  REQUIRE(gl_lesions.size() == cpu_lesions.size());
+  for (size_t i = 0; i < cpu_lesions.size(); ++i) CHECK(gl_lesions[i]["degree_percent"].get<double>() == Approx(cpu_lesions[i]["degree_percent"].get<double>()).margin(0.1));
 
   auto bad = test::run_cli("--quiet map " + ct + " --backend cuda -o " + (t / "x.mha"));
   CHECK(bad.exit_code != 0);

@@ -50,6 +50,9 @@ def test_backend_gl_gives_the_cpu_map(phantom_dir):
     gl = stenomap.stenosis_map(ct, measure="stenosis_map", backend="gl")
     assert np.abs(cpu.array - gl.array).max() < 1e-3
     assert np.array_equal(cpu.array > 0.3, gl.array > 0.3)
+    lesions_cpu = stenomap.lesions(ct)["lesions"]
+    lesions_gl = stenomap.lesions(ct, backend="gl")["lesions"]
+    assert [round(l["degree_percent"], 2) for l in lesions_gl] == [round(l["degree_percent"], 2) for l in lesions_cpu]
     with pytest.raises(ValueError, match="expected cpu, gl or auto"):
         stenomap.measure("constriction", ct, backend="cuda")
 

@@ -70,7 +70,7 @@ TEST_CASE("the GL engine's eigenvalues equal the CPU engine's within 1e-4 relati
         o.intensity_scale = 1.0 / 4096;
         o.gradient = true;
         const EigenFields cpu = compute_eigen_fields(v, o);
-        o.backend = HessianBackend::Gl;
+        o.backend = ComputeBackend::Gl;
         o.gpu_bytes = gpu_bytes;
         const EigenFields gl = compute_eigen_fields(v, o);
         CHECK(worst_relative(cpu, gl) < 1e-4);
@@ -94,7 +94,7 @@ TEST_CASE("the GL engine honours the active mask and the slab contract", "[hessi
   o.intensity_scale = 1.0 / 4096;
   o.active = active.data();
   const EigenFields cpu = compute_eigen_fields(v, o);
-  o.backend = HessianBackend::Gl;
+  o.backend = ComputeBackend::Gl;
   o.gpu_bytes = int64_t(1) << 20;
   int64_t covered = 0, last = 0;
   bool ordered = true;
@@ -121,14 +121,14 @@ TEST_CASE("the GL engine honours the active mask and the slab contract", "[hessi
 TEST_CASE("the GL engine refuses what the CPU engine refuses", "[hessian][gl]") {
   const Volume<float> v = scene({12, 12, 12}, {0.5, 0.5, 0.5}, 1);
   HessianOptions o;
-  o.backend = HessianBackend::Gl;
+  o.backend = ComputeBackend::Gl;
   o.window = 8;
   CHECK_THROWS_WITH(compute_eigen_fields(v, o), Catch::Contains("odd"));
   o.window = 9;
   o.gpu_bytes = 1000;  // not even one slice with its halo
   CHECK_THROWS_WITH(compute_eigen_fields(v, o), Catch::Contains("GPU budget"));
-  CHECK(hessian_backend_from("gl") == HessianBackend::Gl);
-  CHECK_THROWS_WITH(hessian_backend_from("cuda"), Catch::Contains("expected cpu, gl or auto"));
+  CHECK(compute_backend_from("gl") == ComputeBackend::Gl);
+  CHECK_THROWS_WITH(compute_backend_from("cuda"), Catch::Contains("expected cpu, gl or auto"));
 }
 
 TEST_CASE("the GL engine serves several threads, one at a time, each getting its own fields", "[hessian][gl]") {
@@ -140,7 +140,7 @@ TEST_CASE("the GL engine serves several threads, one at a time, each getting its
   o.window = 9;
   o.intensity_scale = 1.0 / 4096;
   const EigenFields cpu_a = compute_eigen_fields(a, o), cpu_b = compute_eigen_fields(b, o);
-  o.backend = HessianBackend::Gl;
+  o.backend = ComputeBackend::Gl;
   std::vector<EigenFields> out(4);
   std::vector<std::thread> threads;
   for (int t = 0; t < 4; ++t) threads.emplace_back([&, t] { out[t] = compute_eigen_fields(t % 2 ? b : a, o); });

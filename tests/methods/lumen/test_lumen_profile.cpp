@@ -261,3 +261,20 @@ TEST_CASE("a narrowing with no vessel after it is the vessel's end; a tail throu
   CHECK(pr.measurable[100]);
   CHECK(find_lesions(b, pr, p).empty());
 }
+
+TEST_CASE("with the GL backend the mask's smoothing runs on the GPU and the lesions are the same", "[lumen][gl]") {
+  const PhantomDataset d = generate_phantoms("three_stenoses", 1, {"length_mm=40", "noise_hu=20", "background_hu=-100"}).front();
+  LumenProfileParams p = LumenProfileParams::from(Registry::instance().resolve(PluginKind::Measure, "lumen_profile", {}));
+  const LumenProfileResult cpu = detect_lesions(d.image, p);
+  p.mask.backend = ComputeBackend::Gl;
+  const LumenProfileResult gl = detect_lesions(d.image, p);
+  REQUIRE(cpu.lesions.size() == 3);
+  REQUIRE(gl.lesions.size() == cpu.lesions.size());
+  for (size_t i = 0; i < cpu.lesions.size(); ++i) {
+    CHECK(gl.lesions[i].degree == Approx(cpu.lesions[i].degree).margin(1e-3));
+    CHECK(gl.lesions[i].length_mm == Approx(cpu.lesions[i].length_mm).margin(1e-3));
+  }
+  double diff = 0;
+  for (size_t i = 0; i < cpu.map.voxels(); ++i) diff = std::max(diff, double(std::abs(cpu.map[i] - gl.map[i])));
+  CHECK(diff < 1e-3);
+}

@@ -16,7 +16,7 @@ namespace stenomap::test {
 
 inline Volume<float> run_measure(const std::string& name, const std::vector<std::string>& assignments,
                                  const Volume<float>& image, EigenFieldCache* cache = nullptr,
-                                 HessianBackend backend = HessianBackend::Cpu) {
+                                 ComputeBackend backend = ComputeBackend::Cpu) {
   const ParamSet p = Registry::instance().resolve(PluginKind::Measure, name, assignments);
   MeasureContext ctx;
   ctx.cache = cache;

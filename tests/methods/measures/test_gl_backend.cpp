@@ -31,7 +31,7 @@ TEST_CASE("the stenosis map from the GL engine equals the CPU's within 1e-3 and 
   for (const char* measure : {"stenosis_map", "stenosis_map_published"}) {
     INFO(measure);
     const Volume<float> cpu = test::run_measure(measure, {}, v);
-    const Volume<float> gl = test::run_measure(measure, {}, v, nullptr, HessianBackend::Gl);
+    const Volume<float> gl = test::run_measure(measure, {}, v, nullptr, ComputeBackend::Gl);
     CHECK(max_difference(cpu, gl) < 1e-3);
     size_t above = 0, differ = 0;
     for (size_t i = 0; i < v.voxels(); ++i) {
@@ -47,12 +47,12 @@ TEST_CASE("the vesselness measures from the GL engine equal the CPU's within 1e-
   const Volume<float>& v = phantom();
   for (const char* measure : {"constriction", "frangi", "sato", "jerman"}) {
     INFO(measure);
-    CHECK(max_difference(test::run_measure(measure, {}, v), test::run_measure(measure, {}, v, nullptr, HessianBackend::Gl)) < 1e-3);
+    CHECK(max_difference(test::run_measure(measure, {}, v), test::run_measure(measure, {}, v, nullptr, ComputeBackend::Gl)) < 1e-3);
   }
   // The line test of eq. 3.3 is 0/1: a voxel whose ratios lie within float rounding of a
   // threshold may flip; the stenosis map above is where that must not matter.
   const Volume<float> cpu = test::run_measure("line_similarity", {}, v);
-  const Volume<float> gl = test::run_measure("line_similarity", {}, v, nullptr, HessianBackend::Gl);
+  const Volume<float> gl = test::run_measure("line_similarity", {}, v, nullptr, ComputeBackend::Gl);
   size_t line = 0, flipped = 0;
   for (size_t i = 0; i < v.voxels(); ++i) line += cpu[i] > 0.5f, flipped += cpu[i] != gl[i];
   CHECK(line > 1000);
@@ -64,14 +64,14 @@ TEST_CASE("the stenosis map's GPU line test and constriction equal the GL eigen 
   // one, the GL engine's eigen fields are kept and the CPU measures them.
   const Volume<float>& v = phantom();
   EigenFieldCache cache;
-  const Volume<float> fused = test::run_measure("stenosis_map", {}, v, nullptr, HessianBackend::Gl);
-  const Volume<float> cached = test::run_measure("stenosis_map", {}, v, &cache, HessianBackend::Gl);
+  const Volume<float> fused = test::run_measure("stenosis_map", {}, v, nullptr, ComputeBackend::Gl);
+  const Volume<float> cached = test::run_measure("stenosis_map", {}, v, &cache, ComputeBackend::Gl);
   CHECK(max_difference(fused, cached) < 1e-5);
   for (const char* published : {"line_condition=published", "line_condition=cross_section"})
     for (const char* norm : {"lambda1_normalization=none", "lambda1_normalization=norm", "lambda1_normalization=lambda3"}) {
       INFO(published << " " << norm);
       const std::vector<std::string> set{published, norm, "gradient_test=true", "T_G=0.01"};
-      CHECK(max_difference(test::run_measure("stenosis_map", set, v, nullptr, HessianBackend::Gl),
+      CHECK(max_difference(test::run_measure("stenosis_map", set, v, nullptr, ComputeBackend::Gl),
                            test::run_measure("stenosis_map", set, v)) < 1e-3);
     }
 }
@@ -81,8 +81,8 @@ TEST_CASE("a cache keeps the GL engine's fields apart from the CPU engine's", "[
   EigenFieldCache cache;
   test::run_measure("constriction", {}, v, &cache);
   const size_t after_cpu = cache.computations();
-  test::run_measure("constriction", {}, v, &cache, HessianBackend::Gl);
+  test::run_measure("constriction", {}, v, &cache, ComputeBackend::Gl);
   CHECK(cache.computations() == after_cpu + 1);
-  test::run_measure("constriction", {}, v, &cache, HessianBackend::Gl);
+  test::run_measure("constriction", {}, v, &cache, ComputeBackend::Gl);
   CHECK(cache.computations() == after_cpu + 1);
 }
