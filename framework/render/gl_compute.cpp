@@ -4,6 +4,7 @@
 #include <epoxy/gl.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 
@@ -105,6 +106,11 @@ void GlCompute::dispatch(unsigned gx, unsigned gy, unsigned gz) {
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
   if (GLenum e = glGetError(); e != GL_NO_ERROR)
     throw runtime_error("OpenGL compute", fmt::format("dispatch of {}x{}x{} groups failed (GL error 0x{:x})", gx, gy, gz, e));
+}
+
+void GlCompute::dispatch_flat(int64_t n, int64_t group) {
+  const int64_t groups = (n + group - 1) / group, gx = std::min<int64_t>(groups, 65535);
+  dispatch(static_cast<unsigned>(gx), static_cast<unsigned>((groups + gx - 1) / gx));
 }
 
 std::string GlCompute::renderer() { return state_->context.renderer(); }

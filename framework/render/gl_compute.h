@@ -66,6 +66,11 @@ class GlCompute {
   // Runs `program` (already in use with its uniforms set) over groups, then waits until
   // its buffer writes are visible to the next dispatch and to downloads.
   void dispatch(unsigned groups_x, unsigned groups_y = 1, unsigned groups_z = 1);
+  // Runs it over n invocations in groups of `group` (its local_size_x), as a 2-D grid of
+  // at most 65535 groups along x; the shader's flat index is
+  //   gl_GlobalInvocationID.y * gl_NumWorkGroups.x * gl_WorkGroupSize.x + gl_GlobalInvocationID.x
+  // and it returns when that is >= n.
+  void dispatch_flat(int64_t n, int64_t group);
 
   std::string renderer();
   bool is_software();  // llvmpipe or softpipe: no GPU

@@ -43,11 +43,6 @@ void main() {
 }
 )";
 
-void dispatch_over(GlCompute& gl, int64_t n) {
-  const int64_t groups = (n + kGroup - 1) / kGroup, gx = std::min<int64_t>(groups, 65535);
-  gl.dispatch(static_cast<unsigned>(gx), static_cast<unsigned>((groups + gx - 1) / gx));
-}
-
 }  // namespace
 
 void gl_gaussian_blur(Volume<float>& v, double sigma_mm, int64_t gpu_bytes) {
@@ -85,7 +80,7 @@ void gl_gaussian_blur(Volume<float>& v, double sigma_mm, int64_t gpu_bytes) {
     glUniform1i(glGetUniformLocation(program, "radius"), static_cast<GLint>(k[axis].size() / 2));
     glUniform1i(glGetUniformLocation(program, "tap0"), tap0[axis]);
     glUniform1i(glGetUniformLocation(program, "z_offset"), static_cast<GLint>(z_offset));
-    dispatch_over(gl, nz_out * slice);
+    gl.dispatch_flat(nz_out * slice, kGroup);
   };
   // Slabs read their halo from the input, so the result goes to a volume of its own (as
   // the CPU blur's scratch volume).

@@ -167,12 +167,6 @@ void main() {
 
 inline int64_t clamp_index(int64_t i, int64_t n) { return i < 0 ? 0 : (i >= n ? n - 1 : i); }
 
-// Runs the program in use over n voxels: groups of kGroup along x, rows of at most
-// 65535 groups along y.
-void dispatch_over(render::GlCompute& gl, int64_t n) {
-  const int64_t groups = (n + kGroup - 1) / kGroup, gx = std::min<int64_t>(groups, 65535);
-  gl.dispatch(static_cast<unsigned>(gx), static_cast<unsigned>((groups + gx - 1) / gx));
-}
 
 // The engine, with the per-voxel measure or without it (measure null: eigen slabs).
 void run_slabs(const Geometry& grid, const SliceProvider& input, const HessianOptions& opt, const GlVoxelMeasure* measure,
@@ -268,16 +262,16 @@ void run_slabs(const Geometry& grid, const SliceProvider& input, const HessianOp
         input(c, dst);
     }
     in_buffer.upload(0, host_in.data(), static_cast<size_t>((ne + 2 * r) * slice * 4));
-    set_sizes(pz, ne), dispatch_over(gl, ne * slice);
-    set_sizes(py, ne), dispatch_over(gl, ne * slice);
-    set_sizes(px, ne), dispatch_over(gl, ne * slice);
+    set_sizes(pz, ne), gl.dispatch_flat(ne * slice, kGroup);
+    set_sizes(py, ne), gl.dispatch_flat(ne * slice, kGroup);
+    set_sizes(px, ne), gl.dispatch_flat(ne * slice, kGroup);
     if (opt.gradient) {
       set_sizes(pg, ne);
       glUniform1i(glGetUniformLocation(pg, "g0"), static_cast<GLint>(z0 - e0));
       glUniform1i(glGetUniformLocation(pg, "nz_g"), static_cast<GLint>(z1 - z0));
       glUniform1i(glGetUniformLocation(pg, "z_lo"), 0);
       glUniform1i(glGetUniformLocation(pg, "z_hi"), static_cast<GLint>(ne - 1));
-      dispatch_over(gl, out_n);
+      gl.dispatch_flat(out_n, kGroup);
     }
     if (measure) {
       set_sizes(pm, ne);
@@ -289,7 +283,7 @@ void run_slabs(const Geometry& grid, const SliceProvider& input, const HessianOp
         if (at < 0) throw runtime_error("GL voxel measure", "the measure's GLSL declares no uniform float '" + name + "'");
         glUniform1f(at, value);
       }
-      dispatch_over(gl, out_n);
+      gl.dispatch_flat(out_n, kGroup);
       m_buffer.download(0, host_m.data(), static_cast<size_t>(out_n * 4));
       measure_consumer(z0, z1, host_m.data());
       continue;
