@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+
 #include "framework/io/image_io.h"
 #include "framework/render/gl_compute.h"
 #include "tests/support.h"
@@ -42,4 +44,17 @@ TEST_CASE("map --backend gl equals --backend cpu and records the backend in its 
   auto bad = test::run_cli("--quiet map " + ct + " --backend cuda -o " + (t / "x.mha"));
   CHECK(bad.exit_code != 0);
   CHECK_THAT(bad.output, Catch::Contains("--backend") && Catch::Contains("cuda"));
+}
+
+TEST_CASE("the regression sweep (three_stenoses, coronary_tree, test9) scores the same on the GL engine", "[cli][gl][sweep]") {
+  // Issue 17's check on the test9 suite: the stenosis map's thresholded regions give the
+  // same E_FP, E_FN, detected and true regions per dataset, so results.csv is
+  // byte-identical (about 60 s on llvmpipe, 12 s on the CPU).
+  test::TempDir t;
+  const std::string experiment = std::string(STENOMAP_SOURCE_DIR) + "/experiments/regression.yaml";
+  for (const char* backend : {"cpu", "gl"})
+    REQUIRE(test::run_cli("--quiet sweep " + experiment + " --backend " + backend + " -o " + (t / backend)).exit_code == 0);
+  const std::string cpu = test::read_file(t / "cpu/results.csv"), gl = test::read_file(t / "gl/results.csv");
+  CHECK(std::count(cpu.begin(), cpu.end(), '\n') == 12);  // header + 11 datasets
+  CHECK(cpu == gl);
 }
