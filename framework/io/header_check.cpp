@@ -56,6 +56,14 @@ void sizes(const std::string& path, const std::string& key, const std::string& v
   if (!ok) throw runtime_error(path, fmt::format("header {} = '{}': expected {} integers from 1 to {}", key, value, n, kMaxSize));
 }
 
+// `count` finite numbers (any sign): positions, directions.
+void finite_numbers(const std::string& path, const std::string& key, const std::string& value, size_t count) {
+  std::vector<double> v;
+  bool ok = numbers(value, v) && v.size() == count;
+  for (double x : v) ok = ok && std::isfinite(x);
+  if (!ok) throw runtime_error(path, fmt::format("header {} = '{}': expected {} finite numbers", key, value, count));
+}
+
 void spacings(const std::string& path, const std::string& key, const std::string& value, int n, bool nan_allowed) {
   std::vector<double> v;
   bool ok = numbers(value, v) && static_cast<int>(v.size()) == n;
@@ -63,25 +71,34 @@ void spacings(const std::string& path, const std::string& key, const std::string
   if (!ok) throw runtime_error(path, fmt::format("header {} = '{}': expected {} finite numbers > 0", key, value, n));
 }
 
-// The header's lines up to `stop` (true: the header ended), within the limits.
-std::vector<std::string> header_lines(const std::string& path, bool (*stop)(const std::string&)) {
+// The header's lines up to `stop` (true: the header ended; its line is kept last),
+// within the limits. `ended` says whether a line stopped it.
+std::vector<std::string> header_lines(const std::string& path, bool (*stop)(const std::string&), bool* ended = nullptr) {
   std::ifstream in(path, std::ios::binary);
   std::vector<std::string> lines;
   size_t bytes = 0;
+  if (ended) *ended = false;
   for (std::string line; std::getline(in, line);) {
     bytes += line.size() + 1;
     if (bytes > kMaxHeaderBytes || lines.size() >= kMaxHeaderLines)
       throw runtime_error(path, fmt::format("header longer than {} bytes or {} lines: not an image header", kMaxHeaderBytes,
                                             kMaxHeaderLines));
     line = trim(line);
-    if (stop(line)) return lines;
+    if (stop(line)) {
+      if (ended) *ended = true, lines.push_back(line);
+      return lines;
+    }
     lines.push_back(line);
   }
   return lines;
 }
 
 void check_metaimage(const std::string& path) {
-  const auto lines = header_lines(path, [](const std::string& l) { return l.rfind("ElementDataFile", 0) == 0; });
+  bool ended = false;
+  const auto lines = header_lines(path, [](const std::string& l) { return l.rfind("ElementDataFile", 0) == 0; }, &ended);
+  // MetaIO prints its own lines to the console for a header it cannot parse, then fails
+  // without saying what: every field it requires or parses as numbers is checked here.
+  if (!ended) throw runtime_error(path, "header has no ElementDataFile line: expected 'ElementDataFile = LOCAL' (or a data file) to end it");
   std::map<std::string, std::string> kv;
   for (const auto& l : lines) {
     const auto eq = l.find('=');
@@ -92,8 +109,13 @@ void check_metaimage(const std::string& path) {
   const int n = dimension(path, "NDims", kv["NDims"]);
   if (!kv.count("DimSize")) throw runtime_error(path, "header has no DimSize: expected NDims sizes");
   sizes(path, "DimSize", kv["DimSize"], n);
+  if (!kv.count("ElementType")) throw runtime_error(path, "header has no ElementType: expected e.g. MET_SHORT or MET_FLOAT");
   for (const char* key : {"ElementSpacing", "ElementSize"})
     if (kv.count(key)) spacings(path, key, kv[key], n, false);
+  for (const char* key : {"Offset", "Position", "Origin", "CenterOfRotation"})
+    if (kv.count(key)) finite_numbers(path, key, kv[key], static_cast<size_t>(n));
+  for (const char* key : {"TransformMatrix", "Rotation", "Orientation"})
+    if (kv.count(key)) finite_numbers(path, key, kv[key], static_cast<size_t>(n * n));
 }
 
 void check_nrrd(const std::string& path) {

@@ -46,6 +46,10 @@ TEST_CASE("every bad input gives one clear error line, a non-zero exit and no ou
     v[4] = std::nanf("");
     write_volume(v, t / "nan.mha");
   }
+  // scripts/fuzz-readers.py's findings: MetaIO printed its own lines, then failed without saying what.
+  test::write_file(t / "no_data_line.mha", "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_FLOAT\n");
+  test::write_file(t / "inf_matrix.mha", "ObjectType = Image\nNDims = 3\nTransformMatrix = 1 0 0 0 1 0 0 0 inf\nDimSize = 2 2 2\n"
+                                         "ElementType = MET_FLOAT\nElementDataFile = LOCAL\n" + std::string(32, '\0'));
   test::write_file(t / "ndims.mha", "ObjectType = Image\nNDims = -1\nDimSize = 8 10 12\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n");
   test::write_file(t / "ndims_huge.mha", "ObjectType = Image\nNDims = 99999\nDimSize = 8 10 12\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n");
   // A header that claims 1600^3 floats over 16 bytes of "compressed" data.
@@ -74,6 +78,9 @@ TEST_CASE("every bad input gives one clear error line, a non-zero exit and no ou
       {"directory given as a file", "info " + d + "/folder", 1, "is a directory without a DICOM series"},
       // fuzz_figure's finding: a folder opened as a preset failed on its first read,
       // outside the JSON parser, as "internal: basic_filebuf::underflow error".
+      {"MetaImage header without its ElementDataFile line", "info " + d + "/no_data_line.mha", 1, "header has no ElementDataFile line"},
+      {"MetaImage header with a non-finite direction", "info " + d + "/inf_matrix.mha", 1,
+       "header TransformMatrix = '1 0 0 0 1 0 0 0 inf': expected 9 finite numbers"},
       {"directory given as a TF preset", "render " + d + "/short_stream.mha --tf " + d + "/folder -o " + d + "/out.png", 1,
        "folder: is a directory, expected a ParaView JSON colormap preset"},
       {"directory given as a phantom spec", "phantom " + d + "/folder -o " + d + "/out", 2, "is a directory, expected a phantom spec"},
