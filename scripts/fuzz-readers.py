@@ -38,7 +38,8 @@ def run(binary, path, timeout):
     if p.returncode not in (0, 1, 2):
         return "exit", f"exit {p.returncode}\n{out[-2000:]}"
     if p.returncode != 0:
-        errors = [line for line in p.stderr.splitlines() if line.strip()]
+        errors = [line for line in p.stderr.split("\n") if line.strip()]  # not splitlines: mutated bytes may hold \x0b, \x1c, ...
+
         if "internal" in p.stderr:
             return "internal", p.stderr[-2000:]
         if len(errors) != 1 or not errors[0].startswith("stenomap: error: "):

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -101,8 +102,9 @@ void check_metaimage(const std::string& path) {
   if (!ended) throw runtime_error(path, "header has no ElementDataFile line: expected 'ElementDataFile = LOCAL' (or a data file) to end it");
   std::map<std::string, std::string> kv;
   for (const auto& l : lines) {
+    if (l.empty()) continue;
     const auto eq = l.find('=');
-    if (eq == std::string::npos) continue;
+    if (eq == std::string::npos) throw runtime_error(path, fmt::format("header line '{}': expected 'Key = value'", l.substr(0, 60)));
     kv[trim(l.substr(0, eq))] = trim(l.substr(eq + 1));
   }
   if (!kv.count("NDims")) throw runtime_error(path, "header has no NDims: expected a MetaImage header (NDims = 3, ...)");
@@ -116,6 +118,19 @@ void check_metaimage(const std::string& path) {
     if (kv.count(key)) finite_numbers(path, key, kv[key], static_cast<size_t>(n));
   for (const char* key : {"TransformMatrix", "Rotation", "Orientation"})
     if (kv.count(key)) finite_numbers(path, key, kv[key], static_cast<size_t>(n * n));
+  if (kv.count("CompressedDataSize")) {
+    std::vector<double> v;
+    if (!numbers(kv["CompressedDataSize"], v) || v.size() != 1 || !(v[0] >= 0) || v[0] != std::floor(v[0]))
+      throw runtime_error(path, fmt::format("header CompressedDataSize = '{}': expected a byte count", kv["CompressedDataSize"]));
+  }
+  // The data: LOCAL (after the header), LIST or a numbered pattern (%d), or a file beside it.
+  const std::string data = kv["ElementDataFile"];
+  if (data != "LOCAL" && data != "LIST" && data.find('%') == std::string::npos && data.rfind("LIST ", 0) != 0) {
+    const std::filesystem::path file = std::filesystem::path(path).parent_path() / data;
+    if (data.empty() || !std::filesystem::is_regular_file(file))
+      throw runtime_error(path, fmt::format("header ElementDataFile = '{}': expected LOCAL or a data file beside the header, found none",
+                                            data));
+  }
 }
 
 void check_nrrd(const std::string& path) {
