@@ -30,13 +30,24 @@ constexpr size_t kBlock = 16;
 template <int NK, unsigned OddMask, class RowFn>
 void correlate_fused(const GaussianKernel* const* k, int64_t i, size_t count, RowFn row, float* const* out) {
   const int r = k[0]->radius;
-  std::vector<const float*> rows(static_cast<size_t>(2 * r + 1));
-  for (int t = -r; t <= r; ++t) rows[static_cast<size_t>(t + r)] = row(i + t);
-  const float* const* plus = rows.data() + r;  // plus[t] = row(i + t), plus[-t] = row(i - t)
-  std::vector<float> weights(static_cast<size_t>(NK * (r + 1)));
+  // Called per row: the row pointers and taps live on the stack unless the window is
+  // wider than 129 voxels.
+  constexpr int kStackRadius = 64;
+  const float* stack_rows[2 * kStackRadius + 1];
+  float stack_weights[NK * (kStackRadius + 1)];
+  std::vector<const float*> heap_rows;
+  std::vector<float> heap_weights;
+  const float** rows = stack_rows;
+  float* weights = stack_weights;
+  if (r > kStackRadius) {
+    heap_rows.resize(static_cast<size_t>(2 * r + 1)), heap_weights.resize(static_cast<size_t>(NK * (r + 1)));
+    rows = heap_rows.data(), weights = heap_weights.data();
+  }
+  for (int t = -r; t <= r; ++t) rows[t + r] = row(i + t);
+  const float* const* plus = rows + r;  // plus[t] = row(i + t), plus[-t] = row(i - t)
   for (int o = 0; o < NK; ++o)
-    for (int t = 0; t <= r; ++t) weights[static_cast<size_t>(o * (r + 1) + t)] = (*k[o])[t];
-  const float* w = weights.data();
+    for (int t = 0; t <= r; ++t) weights[o * (r + 1) + t] = (*k[o])[t];
+  const float* w = weights;
   auto tap = [](int o, float sum, float diff) { return ((OddMask >> o) & 1u) ? diff : sum; };
   size_t j = 0;
   for (; j + kBlock <= count; j += kBlock) {
