@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "framework/volume/interpolate.h"
 #include "methods/lumen/intensity_model.h"
+#include "methods/lumen/section_deconvolution.h"
 
 namespace stenomap {
 namespace {
@@ -73,7 +75,8 @@ std::vector<double> running_quantile(const std::vector<double>& values, const st
 
 namespace {
 
-SampledDisc sample_disc(const Volume<float>& ct, const CentrelinePoint& cp, double radius, double h) {
+// `sample(x)`: the image at a patient-frame point (the CT, or a deblurred plane image).
+SampledDisc sample_disc(const auto& sample, const CentrelinePoint& cp, double radius, double h) {
   SampledDisc g;
   g.h = h;
   g.m = static_cast<int>(std::ceil(radius / h));
@@ -86,7 +89,7 @@ SampledDisc sample_disc(const Volume<float>& ct, const CentrelinePoint& cp, doub
       const double a = (i - g.m) * h, b = (j - g.m) * h;
       const Vec x{cp.position_mm[0] + a * u[0] + b * w[0], cp.position_mm[1] + a * u[1] + b * w[1],
                   cp.position_mm[2] + a * u[2] + b * w[2]};
-      g.raw[g.at(i, j)] = sample_linear(ct, x);
+      g.raw[g.at(i, j)] = sample(x);
     }
   return g;
 }
@@ -128,7 +131,7 @@ std::vector<double> box(const std::vector<double>& v, int nr, int m, int half) {
   return out;
 }
 
-RayFan sample_rays(const Volume<float>& ct, const CentrelinePoint& cp, int nr, double h, double length) {
+RayFan sample_rays(const auto& sample, const CentrelinePoint& cp, int nr, double h, double length) {
   RayFan f;
   f.nr = nr;
   f.m = static_cast<int>(std::ceil(length / h)) + 1;
@@ -140,7 +143,7 @@ RayFan sample_rays(const Volume<float>& ct, const CentrelinePoint& cp, int nr, d
     const double t = 2 * M_PI * j / nr, cu = std::cos(t), cw = std::sin(t);
     for (int i = 0; i < f.m; ++i) {
       const double r = i * h;
-      f.raw_[f.at(j, i)] = sample_linear(ct, {cp.position_mm[0] + r * (cu * u[0] + cw * w[0]),
+      f.raw_[f.at(j, i)] = sample(Vec{cp.position_mm[0] + r * (cu * u[0] + cw * w[0]),
                                                  cp.position_mm[1] + r * (cu * u[1] + cw * w[1]),
                                                  cp.position_mm[2] + r * (cu * u[2] + cw * w[2])});
     }
@@ -186,8 +189,81 @@ struct NearbyLumen {
   }
 };
 
-void measure_rays(const Volume<float>& ct, const CentrelinePoint& cp, double r_loc, const CrossSectionParams& p,
-                  const NearbyLumen& nearby, CrossSection& cs) {
+// The lumen's own centre in a section holding calcium (cross_section.h): on a grid of
+// kOriginStepMm over the disc of radius r_loc, smoothed 3 x 3, the sample that lies
+// deepest inside the blood-level band, maximising min(distance to a sample >= bright_hu,
+// distance to a sample < half) (chamfer distances, 3-4 weights). Nullopt when no sample
+// lies kMinOriginDepthMm deep: no lumen beside the calcium to centre on.
+constexpr double kOriginStepMm = 0.1;
+constexpr double kMinOriginDepthMm = 0.15;
+
+std::optional<Vec> lumen_origin(const auto& sample, const CentrelinePoint& cp, double r_loc, double half,
+                                double bright_hu) {
+  const double reach = r_loc + 0.5;  // the distances need the band's surroundings
+  const SampledDisc g = sample_disc(sample, cp, reach, kOriginStepMm);
+  const int n = g.side;
+  std::vector<double> s(g.raw.size());
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      double acc = 0;
+      int count = 0;
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di)
+          if (i + di >= 0 && i + di < n && j + dj >= 0 && j + dj < n) acc += g.raw[g.at(i + di, j + dj)], ++count;
+      s[g.at(i, j)] = acc / count;
+    }
+  // Chamfer distance (in steps x 3) to the nearest sample where `outside` holds.
+  auto chamfer = [&](auto outside) {
+    constexpr int kFar = 1 << 28;
+    std::vector<int> d(s.size());
+    for (size_t q = 0; q < s.size(); ++q) d[q] = outside(s[q]) ? 0 : kFar;
+    auto relax = [&](int i, int j, int di, int dj, int w) {
+      const int a = i + di, b = j + dj;
+      if (a < 0 || a >= n || b < 0 || b >= n) return;
+      d[g.at(i, j)] = std::min(d[g.at(i, j)], d[g.at(a, b)] + w);
+    };
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) relax(i, j, -1, 0, 3), relax(i, j, 0, -1, 3), relax(i, j, -1, -1, 4), relax(i, j, 1, -1, 4);
+    for (int j = n - 1; j >= 0; --j)
+      for (int i = n - 1; i >= 0; --i) relax(i, j, 1, 0, 3), relax(i, j, 0, 1, 3), relax(i, j, 1, 1, 4), relax(i, j, -1, 1, 4);
+    return d;
+  };
+  const std::vector<int> to_bright = chamfer([&](double v) { return v >= bright_hu; });
+  const std::vector<int> to_dark = chamfer([&](double v) { return v < half; });
+  int best = 0, bi = g.m, bj = g.m;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      if (g.radius(i, j) > r_loc) continue;
+      const int depth = std::min(to_bright[g.at(i, j)], to_dark[g.at(i, j)]);
+      if (depth > best) best = depth, bi = i, bj = j;
+    }
+  if (best * kOriginStepMm / 3 < kMinOriginDepthMm) return std::nullopt;
+  Vec u, w;
+  basis(cp.tangent, u, w);
+  const double a = (bi - g.m) * kOriginStepMm, b = (bj - g.m) * kOriginStepMm;
+  return Vec{cp.position_mm[0] + a * u[0] + b * w[0], cp.position_mm[1] + a * u[1] + b * w[1],
+             cp.position_mm[2] + a * u[2] + b * w[2]};
+}
+
+NearbyLumen nearby_lumen(const CentrelinePoint& cp, double r, const CrossSectionParams& p,
+                         const std::vector<NeighbourLumen>& neighbours) {
+  const double reach = r + p.disc_margin_mm + 2 * p.edge_margin_mm;
+  NearbyLumen nearby;
+  for (const NeighbourLumen& nb : neighbours)
+    for (size_t q = 0; q < nb.points_mm.size(); ++q) {
+      const auto& a = nb.points_mm[q];
+      const auto& c = cp.position_mm;
+      const double d = std::hypot(a[0] - c[0], a[1] - c[1], a[2] - c[2]);
+      if (d < reach + nb.radius_mm[q]) nearby.points.push_back(a), nearby.radius.push_back(nb.radius_mm[q]);
+    }
+  return nearby;
+}
+
+// `sample` finds the rays' ends (the CT, or a calcium section's deblurred plane);
+// `values` is integrated up to them (the CT: the partial-volume integral needs the blur
+// the area is unbiased under), the same image when `one_image`.
+void measure_rays(const auto& sample, const auto& values, bool one_image, const CentrelinePoint& centre, double r_loc,
+                  const CrossSectionParams& p, const NearbyLumen& nearby, CrossSection& cs) {
   const int nr = std::max(8, p.rays);
   const double h = p.sample_mm, dtheta = 2 * M_PI / nr;
   const double search = r_loc + p.disc_margin_mm;  // the edge lies within
@@ -195,7 +271,8 @@ void measure_rays(const Volume<float>& ct, const CentrelinePoint& cp, double r_l
   const double L = cs.lumen_hu, B = cs.background_hu, C = cs.calcium_hu;
   const double contrast = std::max(L - B, 1.0), half = 0.5 * (L + B);
   const double bright_hu = std::min(C, L + p.bright_factor * contrast);
-  const RayFan f = sample_rays(ct, cp, nr, h, cs.disc_radius_mm);
+  CentrelinePoint cp = centre;
+  RayFan f = sample_rays(sample, cp, nr, h, cs.disc_radius_mm), f_values;
 
   // A section holds calcium when a smoothed sample within the search reaches C; then
   // anything brighter than blood (bright_hu) is calcium or its blooming, not lumen.
@@ -204,6 +281,15 @@ void measure_rays(const Volume<float>& ct, const CentrelinePoint& cp, double r_l
     for (int i = 0; i < f.m && i * h <= search; ++i)
       if (f.smooth(j, i) >= C) section_calcium = true;
   cs.holds_calcium = section_calcium;
+  // There the rays start from the lumen's own centre: the centreline of a lumen merged
+  // with its calcium into one bright blob runs through the calcium.
+  if (section_calcium && p.calcium_recentre)
+    if (const auto o = lumen_origin(sample, centre, r_loc, half, bright_hu)) {
+      cp.position_mm = *o;
+      f = sample_rays(sample, cp, nr, h, cs.disc_radius_mm);
+    }
+  if (!one_image) f_values = sample_rays(values, cp, nr, h, cs.disc_radius_mm);
+  const RayFan& fv = one_image ? f : f_values;
   const double event_hu = section_calcium ? bright_hu : C;
   std::vector<double> limit(nr, 0.0), b(nr, B), edge_width(nr, -1.0);
   std::vector<uint8_t> masked(nr, 0);
@@ -246,7 +332,7 @@ void measure_rays(const Volume<float>& ct, const CentrelinePoint& cp, double r_l
       for (int i = i0; i <= i1; ++i)
         if (f.wide(j, i) < f.wide(j, lowest)) lowest = i;
       limit[j] = lowest * h;
-      b[j] = std::clamp(f.wide(j, lowest), B - kMaxSectorDrop * contrast, B + kMaxSectorRise * contrast);
+      b[j] = std::clamp(fv.wide(j, lowest), B - kMaxSectorDrop * contrast, B + kMaxSectorRise * contrast);
       edge_width[j] = edge_width_75_25(f, j, b[j], L, limit[j]);
     }
     const double t = 2 * M_PI * j / nr;
@@ -276,14 +362,14 @@ void measure_rays(const Volume<float>& ct, const CentrelinePoint& cp, double r_l
     for (int i = 0; i < f.m; ++i) {
       const double lo = std::max(0.0, (i - 0.5) * h), hi = std::min(limit[j], (i + 0.5) * h);
       const double w = 0.5 * (std::max(hi, lo) * std::max(hi, lo) - lo * lo) * dtheta;
-      if (f.smooth(j, i) >= C) holds_calcium = true;
+      if (fv.smooth(j, i) >= C) holds_calcium = true;
       if (w <= 0) continue;
-      if (!calcium.empty() && f.smooth(j, i) < L && in_rim(j, i)) continue;
-      area += std::clamp((f.raw(j, i) - b[j]) / std::max(L - b[j], 1.0), -0.5, 1.0) * w;
+      if (!calcium.empty() && fv.smooth(j, i) < L && in_rim(j, i)) continue;
+      area += std::clamp((fv.raw(j, i) - b[j]) / std::max(L - b[j], 1.0), -0.5, 1.0) * w;
     }
-    if (holds_calcium)  // the calcium area, for the plaque class: its bright region
-      for (int i = 0; i < f.m; ++i)
-        if (f.smooth(j, i) >= bright_hu) cs.calcium_mm2 += std::max(0.125 * h, i * h) * h * dtheta;
+    if (holds_calcium)  // the calcium area, for the plaque class: its bright region as scanned
+      for (int i = 0; i < fv.m; ++i)
+        if (fv.smooth(j, i) >= bright_hu) cs.calcium_mm2 += std::max(0.125 * h, i * h) * h * dtheta;
   }
   cs.masked_share = 1.0 - double(kept) / nr;
   std::vector<double> widths;
@@ -295,6 +381,7 @@ void measure_rays(const Volume<float>& ct, const CentrelinePoint& cp, double r_l
   cs.calcium_mm2 *= scale;
 }
 
+
 }  // namespace
 
 std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const Branch& branch,
@@ -304,15 +391,16 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
   std::vector<double> arc(n), radius(n);
   for (size_t k = 0; k < n; ++k) arc[k] = branch.points[k].arc_mm, radius[k] = branch.points[k].radius_mm;
   const std::vector<double> r_local = running_quantile(radius, arc, 4.0, 0.75);
+  const auto on_ct = [&ct](const Vec& x) { return static_cast<double>(sample_linear(ct, x)); };
 
   // Pass 1: ring and core levels per point.
-  std::vector<double> ring(n), core(n), noise(n);
+  std::vector<double> ring(n), core(n), noise(n), brightest(n);
   std::vector<double> outer, inner, spread;
   std::vector<std::vector<double>> sector_outer(kSectors);
   for (size_t k = 0; k < n; ++k) {
     const double r = std::max(r_local[k], 0.5);
     const double R = r + p.disc_margin_mm, rc = std::min(0.5 * r, kCoreRadiusMm);
-    const SampledDisc g = sample_disc(ct, branch.points[k], R + p.ring_mm, p.sample_mm);
+    const SampledDisc g = sample_disc(on_ct, branch.points[k], R + p.ring_mm, p.sample_mm);
     outer.clear();
     inner.clear();
     for (auto& so : sector_outer) so.clear();
@@ -337,10 +425,29 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
     }
     noise[k] = quantile(spread, 0.5);
     core[k] = quantile(inner, 0.5);
+    // The disc's brightest 3 x 3 mean: does the section hold calcium?
+    brightest[k] = -std::numeric_limits<double>::infinity();
+    for (int j = 1; j + 1 < g.side; ++j)
+      for (int i = 1; i + 1 < g.side; ++i) {
+        if (g.radius(i, j) > R) continue;
+        double acc = 0;
+        for (int dj = -1; dj <= 1; ++dj)
+          for (int di = -1; di <= 1; ++di) acc += g.raw[g.at(i + di, j + dj)];
+        brightest[k] = std::max(brightest[k], acc / 9);
+      }
   }
   const std::vector<double> B = running_quantile(ring, arc, 3.0, 0.5);
   const std::vector<double> sigma = running_quantile(noise, arc, 3.0, 0.5);
-  const std::vector<double> L = running_quantile(core, arc, 6.0, 0.75);
+  std::vector<double> L = running_quantile(core, arc, 6.0, 0.75);
+  // The lumen level from the sections without calcium: a calcified stenosis's blurred
+  // calcium raises its core above the blood level (where every section nearby holds
+  // calcium, from them all).
+  if (p.lumen_level_without_calcium) {
+    std::vector<uint8_t> clear(n);
+    for (size_t k = 0; k < n; ++k)
+      clear[k] = brightest[k] < std::max(calcium_threshold(B[k], L[k], p.calcium_factor), L[k] + p.calcium_noise_sigmas * sigma[k]);
+    L = running_quantile(core, arc, 6.0, 0.75, &clear);
+  }
 
   // Pass 2: the area, ray by ray.
   std::vector<CrossSection> out(n);
@@ -353,18 +460,50 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
     // Calcium is brighter than blood by a share of the contrast, and by enough noise
     // sigmas that noise in the lumen is not calcium.
     cs.calcium_hu = std::max(calcium_threshold(B[k], L[k], p.calcium_factor), L[k] + p.calcium_noise_sigmas * sigma[k]);
-    const double r = std::max(r_local[k], 0.5), reach = r + p.disc_margin_mm + 2 * p.edge_margin_mm;
-    NearbyLumen nearby;
-    for (const NeighbourLumen& nb : neighbours)
-      for (size_t q = 0; q < nb.points_mm.size(); ++q) {
-        const auto& a = nb.points_mm[q];
-        const auto& c = branch.points[k].position_mm;
-        const double d = std::hypot(a[0] - c[0], a[1] - c[1], a[2] - c[2]);
-        if (d < reach + nb.radius_mm[q]) nearby.points.push_back(a), nearby.radius.push_back(nb.radius_mm[q]);
-      }
-    measure_rays(ct, branch.points[k], r, p, nearby, cs);
+    const double r = std::max(r_local[k], 0.5);
+    measure_rays(on_ct, on_ct, true, branch.points[k], r, p, nearby_lumen(branch.points[k], r, p, neighbours), cs);
   }
   return out;
+}
+
+void remeasure_calcium_sections(const Volume<float>& ct, const Branch& branch, const CrossSectionParams& p,
+                                double psf_sigma_mm, const std::vector<NeighbourLumen>& neighbours,
+                                std::vector<CrossSection>& sections) {
+  if (psf_sigma_mm <= 0 || p.calcium_deblur_iterations <= 0) return;
+  const size_t n = std::min(branch.points.size(), sections.size());
+  std::vector<double> arc(n), radius(n);
+  for (size_t k = 0; k < n; ++k) arc[k] = branch.points[k].arc_mm, radius[k] = branch.points[k].radius_mm;
+  const std::vector<double> r_local = running_quantile(radius, arc, 4.0, 0.75);
+  for (size_t k = 0; k < n; ++k) {
+    CrossSection& cs = sections[k];
+    if (!cs.holds_calcium) continue;
+    const CentrelinePoint& cp = branch.points[k];
+    const double r = std::max(r_local[k], 0.5);
+    // The plane image over the rays' reach and 3 sigmas more, deblurred.
+    SectionImage plane;
+    plane.h = p.sample_mm;
+    plane.m = static_cast<int>(std::ceil((cs.disc_radius_mm + 3 * psf_sigma_mm) / plane.h));
+    plane.side = 2 * plane.m + 1;
+    plane.centre_mm = cp.position_mm;
+    basis(cp.tangent, plane.u, plane.w);
+    plane.values.resize(static_cast<size_t>(plane.side) * plane.side);
+    for (int j = 0; j < plane.side; ++j)
+      for (int i = 0; i < plane.side; ++i) {
+        const double a = (i - plane.m) * plane.h, b = (j - plane.m) * plane.h;
+        plane.at(i, j) = sample_linear(ct, {cp.position_mm[0] + a * plane.u[0] + b * plane.w[0],
+                                            cp.position_mm[1] + a * plane.u[1] + b * plane.w[1],
+                                            cp.position_mm[2] + a * plane.u[2] + b * plane.w[2]});
+      }
+    const double floor_hu = cs.background_hu - kMaxSectorDrop * std::max(cs.lumen_hu - cs.background_hu, 1.0);
+    const SectionImage sharp = deconvolve_section(plane, psf_sigma_mm, p.calcium_deblur_iterations, floor_hu);
+    const auto on_plane = [&sharp](const Vec& x) { return sharp.sample(x); };
+    const auto on_ct = [&ct](const Vec& x) { return static_cast<double>(sample_linear(ct, x)); };
+    CrossSection again = cs;
+    again.area_mm2 = again.calcium_mm2 = again.edge_width_mm = 0;
+    measure_rays(on_plane, on_ct, false, cp, r, p, nearby_lumen(cp, r, p, neighbours), again);
+    again.holds_calcium = true;  // the sharpened calcium may fall below C at a ray's sampling; the section is one
+    cs = again;
+  }
 }
 
 }  // namespace stenomap

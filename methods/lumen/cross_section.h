@@ -8,7 +8,10 @@
 //   core level = median within min(r_local / 2, 0.3 mm) of the centreline.
 // Per branch, along the arc, so that a lesion does not lower its own levels:
 //   B(s) = median of the ring levels over +-3 mm (the noise likewise);
-//   L(s) = 75th percentile of the core levels over +-6 mm (the lumen level);
+//   L(s) = 75th percentile of the core levels over +-6 mm (the lumen level), over the
+//          points whose disc holds no calcium (brightest 3 x 3 mean < C, with L(s) of
+//          all points) when lumen_level_without_calcium: a calcified stenosis's core
+//          is raised above the blood level by the calcium's blur;
 //   C(s) = max(L + calcium_factor (L - B), L + calcium_noise_sigmas noise) (calcium).
 // The lumen area, by `rays` rays from the centreline point in the plane orthogonal to
 // the tangent, sampled every sample_mm (S: the samples smoothed 3 x 3 over ray and
@@ -28,6 +31,17 @@
 // calcium_rim_mm of calcium and darker than blood are not lumen (the blooming's tail in
 // the tissue beside it). The calcium area is the bright part (S >= L + bright_factor
 // (L - B)) of the rays that reach C.
+// In a section holding calcium (calcium_recentre) the rays start from the lumen's own
+// centre: the sample (0.1 mm grid within r_local, smoothed 3 x 3) that maximises
+// min(distance to a sample >= bright level, distance to a sample below the half level)
+// when that depth is >= 0.15 mm; otherwise from the centreline point (a lumen merged
+// with its calcium into one blob has its centreline through the calcium).
+// Pass 3 (remeasure_calcium_sections), with the scan's PSF sigma s: the plane of every
+// section holding calcium, sampled every sample_mm to 3 s beyond the rays' reach, is
+// deblurred by Richardson-Lucy (calcium_deblur_iterations steps;
+// section_deconvolution.h). The rays' ends (and their origin) are found on the
+// deblurred plane, where the calcium no longer spreads over the lumen; the integral
+// above runs over the CT's own samples up to them.
 // The edge width, for the scan's PSF (arc_deconvolution.h): per ray that ends at an edge
 // and starts at >= 0.9 of the lumen level, the distance from the first fall of
 // (S - b) / (L - b) below 0.75 to the next below 0.25; the section's median.
@@ -42,6 +56,9 @@ struct CrossSectionParams {
   double disc_margin_mm = 0, ring_mm = 0, sample_mm = 0;
   double calcium_factor = 0, calcium_noise_sigmas = 0, edge_margin_mm = 0, calcium_rim_mm = 0, bright_factor = 0;
   int rays = 0;
+  bool calcium_recentre = false;  // a section holding calcium casts its rays from the lumen's own centre
+  int calcium_deblur_iterations = 0;  // Richardson-Lucy steps on a calcium section's plane (0: not deblurred)
+  bool lumen_level_without_calcium = false;  // L(s) from the sections that hold no calcium
 };
 
 struct CrossSection {
@@ -68,6 +85,13 @@ struct NeighbourLumen {
 std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const Branch& branch,
                                                  const CrossSectionParams& p,
                                                  const std::vector<NeighbourLumen>& neighbours = {});
+
+// Pass 3, once the scan's PSF sigma is known (arc_deconvolution.h): every section that
+// holds calcium is measured again, its rays cast in the plane image deblurred in 2D by
+// Richardson-Lucy with that sigma (section_deconvolution.h); its levels stay.
+void remeasure_calcium_sections(const Volume<float>& ct, const Branch& branch, const CrossSectionParams& p,
+                                double psf_sigma_mm, const std::vector<NeighbourLumen>& neighbours,
+                                std::vector<CrossSection>& sections);
 
 // A robust statistic of `values` over the points within +-half_window_mm of each
 // point's arc; `q` in [0, 1] is the quantile (0.5: running median).

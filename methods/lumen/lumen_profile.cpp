@@ -115,13 +115,15 @@ LumenProfileParams LumenProfileParams::from(const ParamSet& s) {
   p.cross_section = {s.get_float("disc_margin_mm"), s.get_float("ring_mm"), s.get_float("sample_mm"),
                      s.get_float("calcium_factor"), s.get_float("calcium_noise_sigmas"), s.get_float("edge_margin_mm"), s.get_float("calcium_rim_mm"),
                      s.get_float("bright_factor"),
-                     static_cast<int>(s.get_int("rays"))};
+                     static_cast<int>(s.get_int("rays")),              s.get_bool("calcium_recentre"),
+                     static_cast<int>(s.get_int("calcium_deblur_iterations")), s.get_bool("lumen_level_without_calcium")};
   p.lesions = {s.get_float("reference_window_mm"), s.get_float("healthy_drop"), s.get_float("degree_smooth_mm"),
                s.get_float("run_threshold"),       s.get_float("merge_gap_mm"), s.get_float("min_degree"),
                s.get_float("end_margin_mm"),       s.get_float("T_constrict"),  s.get_float("max_masked_share"),
                s.get_float("psf_sigma_mm"),        static_cast<int>(s.get_int("deblur_iterations"))};
   p.min_contrast_fraction = s.get_float("min_contrast_fraction");
   p.map_taper = s.get_float("map_taper");
+  p.junction_margin_mm = s.get_float("junction_margin_mm");
   p.mask_neighbours = s.get_bool("mask_neighbours");
   const auto& seeds = s.get_floats("seeds_mm");
   if (seeds.size() % 3 != 0)
@@ -152,6 +154,9 @@ ParamSchema lumen_profile_params() {
       float_param("calcium_noise_sigmas", 3, 0, 20, "", "calcium is also at least this many noise sigmas (of the ring) above the lumen level"),
       float_param("calcium_rim_mm", 0.8, 0, 3, "mm", "tissue this close to calcium and darker than blood is its blooming, not lumen"),
       int_param("rays", 48, 8, 360, "", "rays per cross-section"),
+      int_param("calcium_deblur_iterations", 10, 0, 500, "", "Richardson-Lucy steps deblurring a calcium section's plane image with the scan's PSF before its rays are cast (0: not deblurred)"),
+      bool_param("lumen_level_without_calcium", true, "the lumen level along a branch from its cross-sections that hold no calcium (a calcified stenosis's core is raised by the calcium's blur)"),
+      bool_param("calcium_recentre", true, "a cross-section holding calcium casts its rays from the lumen's own centre (the sample deepest inside the blood-level band), not from the centreline point"),
       float_param("bright_factor", 0.1, 0.02, 2, "", "smoothed samples above lumen + factor (lumen - background) are calcium blooming or another bright structure, not lumen"),
       float_param("reference_window_mm", 8, 1, 50, "mm", "half window of the robust reference-diameter fit"),
       float_param("healthy_drop", 0.12, 0.05, 0.9, "", "points narrower than (1 - drop) d_ref do not fit the reference"),
@@ -163,6 +168,7 @@ ParamSchema lumen_profile_params() {
       float_param("merge_gap_mm", 1.0, 0, 20, "mm", "lesion runs closer than this are one lesion"),
       float_param("min_degree", 0.3, 0, 1, "", "lesions with a lower peak degree are not listed"),
       bool_param("mask_neighbours", true, "rays that run into a parent's or child's lumen are masked, so a side branch is measured up to its origin (else its first parent radius + own radius + disc_margin_mm are not measured)"),
+      float_param("junction_margin_mm", 0.5, 0, 10, "mm", "a parent's points within a side branch's radius + this of where it leaves do not fit the reference (its rays into the branch are masked; this is the branch lumen's blur)"),
       float_param("max_masked_share", 0.5, 0, 1, "", "a cross-section with more of its rays masked is not measured"),
       float_param("map_taper", 0.05, 0, 0.5, "", "the map's value falls by this share of the degree from a lesion's centreline to its wall (its peak lies on the centreline)"),
       float_param("T_constrict", 0.45, 0, 1, "", "a lesion is significant at this degree (chosen on test9); the map's detection threshold"),
@@ -205,7 +211,7 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
     const double margin = p.cross_section.disc_margin_mm;
     const double child_r = local_radius(br, 0), parent_r = parent.points[br.parent_point].radius_mm;
     excluded[b] = parent_r + child_r + margin;
-    const double at = parent.points[br.parent_point].arc_mm, zone = child_r + margin;
+    const double at = parent.points[br.parent_point].arc_mm, zone = child_r + p.junction_margin_mm;
     for (size_t k = 0; k < parent.points.size(); ++k)
       if (std::abs(parent.points[k].arc_mm - at) <= zone) junction[br.parent][k] = 1;
   }
@@ -231,6 +237,9 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
   });
   // The along-arc blur to undo: declared, or the scan's own from its edges.
   r.psf_sigma_mm = p.lesions.psf_sigma_mm >= 0 ? p.lesions.psf_sigma_mm : psf_sigma_from_sections(sections);
+  tbb::parallel_for(size_t{0}, nb, [&](size_t b) {
+    remeasure_calcium_sections(ct, r.tree.branches[b], p.cross_section, r.psf_sigma_mm, neighbours[b], sections[b]);
+  });
   tbb::parallel_for(size_t{0}, nb, [&](size_t b) {
     r.profiles[b] = branch_profile(r.tree.branches[b], std::move(sections[b]), p.mask_neighbours ? 0.0 : excluded[b],
                                    junction[b], p.lesions, r.psf_sigma_mm);

@@ -24,7 +24,8 @@ struct LumenProfileParams {
   LesionParams lesions;
   double min_contrast_fraction = 0;            // a branch's median centre - ring contrast, of lumen - tissue
   bool mask_neighbours = true;                 // rays into a parent's or child's lumen are masked
-  double map_taper = 0;                        // the map's fall from a lesion's centreline to its wall, of the degree
+  double map_taper = 0;
+  double junction_margin_mm = 0;               // a side branch's radius + this around its origin: no reference fit                        // the map's fall from a lesion's centreline to its wall, of the degree
   std::vector<std::array<double, 3>> seeds_mm;  // keep only trees within 3 mm of one
 
   static LumenProfileParams from(const ParamSet& p);
