@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <limits>
 #include <vector>
 
@@ -14,6 +15,14 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 // (h(q - p))^2 + f[p]. v, z: scratch of n and n + 1.
 void squared_distance_1d(const float* f, float* d, int64_t n, double h, std::vector<int64_t>& v,
                          std::vector<double>& z) {
+  // A line of sites only (most of the background, in distance_to_background_mm) is its
+  // own transform.
+  int64_t first_nonzero = 0;
+  while (first_nonzero < n && f[first_nonzero] == 0.f) ++first_nonzero;
+  if (first_nonzero == n) {
+    std::fill(d, d + n, 0.f);
+    return;
+  }
   int64_t k = -1;
   const double h2 = h * h;
   for (int64_t q = 0; q < n; ++q) {
@@ -42,6 +51,30 @@ void squared_distance_1d(const float* f, float* d, int64_t n, double h, std::vec
   }
 }
 
+// The same transform of a line of sites (0) and non-sites (inf), in place: the squared
+// distance to the nearest site by a sweep each way (no envelope, no division).
+void binary_distance_1d(float* f, int64_t n, double h) {
+  constexpr int64_t kNone = std::numeric_limits<int64_t>::min() / 4;
+  int64_t last = kNone;  // the nearest site before q
+  std::vector<int64_t> before(static_cast<size_t>(n));
+  for (int64_t q = 0; q < n; ++q) {
+    if (f[q] == 0.f) last = q;
+    before[q] = last;
+  }
+  int64_t next = kNone;
+  for (int64_t q = n - 1; q >= 0; --q) {
+    if (f[q] == 0.f) next = q;
+    const int64_t a = before[q] == kNone ? -1 : q - before[q], b = next == kNone ? -1 : next - q;
+    const int64_t gap = a < 0 ? b : b < 0 ? a : std::min(a, b);
+    if (gap < 0) {
+      f[q] = kInf;
+      continue;
+    }
+    const double dq = h * gap;
+    f[q] = static_cast<float>(dq * dq);
+  }
+}
+
 // In place along one axis of a volume of squared distances. Along y and z, lines that
 // are neighbours in x are transformed kBlock at a time, so that every read and write of
 // the volume touches kBlock contiguous floats (strided single lines thrash the cache).
@@ -52,16 +85,8 @@ void pass(Volume<float>& sq, int axis) {
   const int64_t nx = g.size[0], ny = g.size[1], nz = g.size[2];
   const int64_t n = g.size[axis];
   const double h = g.spacing[axis];
-  if (axis == 0) {
-    tbb::parallel_for(int64_t{0}, ny * nz, [&](int64_t row) {
-      std::vector<float> f(n), d(n);
-      std::vector<int64_t> v(n);
-      std::vector<double> z(n + 1);
-      float* p = sq.data() + row * nx;
-      std::copy(p, p + n, f.begin());
-      squared_distance_1d(f.data(), d.data(), n, h, v, z);
-      std::copy(d.begin(), d.end(), p);
-    });
+  if (axis == 0) {  // the first pass, on sites (0) and the rest (inf)
+    tbb::parallel_for(int64_t{0}, ny * nz, [&](int64_t row) { binary_distance_1d(sq.data() + row * nx, n, h); });
     return;
   }
   const int64_t stride = axis == 1 ? nx : nx * ny;

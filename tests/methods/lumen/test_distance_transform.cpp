@@ -46,3 +46,37 @@ TEST_CASE("a mask that is on everywhere is infinitely deep; the distance to an e
   const Volume<float> e = distance_to_mask_mm(Volume<uint8_t>(g, 0));
   CHECK(std::isinf(e(1, 1, 1)));
 }
+
+TEST_CASE("a sparse mask (whole lines and planes of background) against brute force, both directions", "[lumen][edt]") {
+  // The passes skip lines that are all sites; the first pass sweeps binary lines. Two
+  // balls in a box wider than they are, so most x, y and z lines hold no mask voxel.
+  Geometry g;
+  g.size = {23, 17, 13};
+  g.spacing = {0.35, 0.35, 0.45};
+  Volume<uint8_t> mask(g, 0);
+  std::vector<std::array<int64_t, 3>> on, off;
+  for (int64_t z = 0; z < 13; ++z)
+    for (int64_t y = 0; y < 17; ++y)
+      for (int64_t x = 0; x < 23; ++x) {
+        const bool in = std::hypot(x - 6, y - 8, z - 6) < 4 || std::hypot(x - 17.5, y - 5, (z - 7) * 1.3) < 2.5;
+        mask(x, y, z) = in;
+        (in ? on : off).push_back({x, y, z});
+      }
+  const Volume<float> depth = distance_to_background_mm(mask), to = distance_to_mask_mm(mask);
+  auto nearest = [&](const std::vector<std::array<int64_t, 3>>& set, int64_t x, int64_t y, int64_t z) {
+    double best = 1e30;
+    for (const auto& p : set) best = std::min(best, std::hypot((x - p[0]) * 0.35, (y - p[1]) * 0.35, (z - p[2]) * 0.45));
+    return best;
+  };
+  for (int64_t z = 0; z < 13; ++z)
+    for (int64_t y = 0; y < 17; ++y)
+      for (int64_t x = 0; x < 23; ++x) {
+        if (mask(x, y, z)) {
+          CHECK(depth(x, y, z) == Approx(nearest(off, x, y, z)).epsilon(1e-6));
+          CHECK(to(x, y, z) == 0.f);
+        } else {
+          CHECK(depth(x, y, z) == 0.f);
+          CHECK(to(x, y, z) == Approx(nearest(on, x, y, z)).epsilon(1e-6));
+        }
+      }
+}
