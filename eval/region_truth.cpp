@@ -120,6 +120,10 @@ std::vector<Span> dilate(const std::vector<Span>& spans, const Geometry& g, cons
     for (int64_t x = s.x_begin; x < s.x_end; ++x) mask.at(x, s.row % g.size[1], s.row / g.size[1]) = kRegion;
   auto outside_region = [&](int64_t x, int64_t y, int64_t z) {
     if (x < 0 || y < 0 || z < 0 || x >= g.size[0] || y >= g.size[1] || z >= g.size[2]) return false;
+    // The box holds the region, but not always its 6-neighbours: where the ball does not
+    // reach along an axis (a tolerance below that axis's spacing), the box is not grown
+    // along it (found by ASan: a read past the box).
+    if (!mask.inside(x, y, z)) return true;
     return mask.at(x, y, z) != kRegion;
   };
   for (const Span& s : spans) {
