@@ -52,24 +52,20 @@ void squared_distance_1d(const float* f, float* d, int64_t n, double h, std::vec
 }
 
 // The same transform of a line of sites (0) and non-sites (inf), in place: the squared
-// distance to the nearest site by a sweep each way (no envelope, no division).
+// distance to the nearest site by a sweep each way (no envelope, no division). The
+// forward sweep leaves in f the distance in samples to the last site before (inf: none),
+// exact in float for any line shorter than 2^24.
 void binary_distance_1d(float* f, int64_t n, double h) {
-  constexpr int64_t kNone = std::numeric_limits<int64_t>::min() / 4;
-  int64_t last = kNone;  // the nearest site before q
-  std::vector<int64_t> before(static_cast<size_t>(n));
+  float since = kInf;
   for (int64_t q = 0; q < n; ++q) {
-    if (f[q] == 0.f) last = q;
-    before[q] = last;
+    since = f[q] == 0.f ? 0.f : since + 1.f;
+    f[q] = since;
   }
-  int64_t next = kNone;
+  float until = kInf;
   for (int64_t q = n - 1; q >= 0; --q) {
-    if (f[q] == 0.f) next = q;
-    const int64_t a = before[q] == kNone ? -1 : q - before[q], b = next == kNone ? -1 : next - q;
-    const int64_t gap = a < 0 ? b : b < 0 ? a : std::min(a, b);
-    if (gap < 0) {
-      f[q] = kInf;
-      continue;
-    }
+    until = f[q] == 0.f ? 0.f : until + 1.f;
+    const float gap = std::min(f[q], until);
+    if (gap == kInf) continue;
     const double dq = h * gap;
     f[q] = static_cast<float>(dq * dq);
   }

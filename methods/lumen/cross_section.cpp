@@ -474,30 +474,22 @@ void remeasure_calcium_sections(const Volume<float>& ct, const Branch& branch, c
   std::vector<double> arc(n), radius(n);
   for (size_t k = 0; k < n; ++k) arc[k] = branch.points[k].arc_mm, radius[k] = branch.points[k].radius_mm;
   const std::vector<double> r_local = running_quantile(radius, arc, 4.0, 0.75);
+  const auto on_ct = [&ct](const Vec& x) { return static_cast<double>(sample_linear(ct, x)); };
   for (size_t k = 0; k < n; ++k) {
     CrossSection& cs = sections[k];
     if (!cs.holds_calcium) continue;
     const CentrelinePoint& cp = branch.points[k];
     const double r = std::max(r_local[k], 0.5);
     // The plane image over the rays' reach and 3 sigmas more, deblurred.
+    SampledDisc g = sample_disc(on_ct, cp, cs.disc_radius_mm + 3 * psf_sigma_mm, p.sample_mm);
     SectionImage plane;
-    plane.h = p.sample_mm;
-    plane.m = static_cast<int>(std::ceil((cs.disc_radius_mm + 3 * psf_sigma_mm) / plane.h));
-    plane.side = 2 * plane.m + 1;
+    plane.h = g.h, plane.m = g.m, plane.side = g.side;
     plane.centre_mm = cp.position_mm;
-    basis(cp.tangent, plane.u, plane.w);
-    plane.values.resize(static_cast<size_t>(plane.side) * plane.side);
-    for (int j = 0; j < plane.side; ++j)
-      for (int i = 0; i < plane.side; ++i) {
-        const double a = (i - plane.m) * plane.h, b = (j - plane.m) * plane.h;
-        plane.at(i, j) = sample_linear(ct, {cp.position_mm[0] + a * plane.u[0] + b * plane.w[0],
-                                            cp.position_mm[1] + a * plane.u[1] + b * plane.w[1],
-                                            cp.position_mm[2] + a * plane.u[2] + b * plane.w[2]});
-      }
+    basis(cp.tangent, plane.u, plane.w);  // sample_disc's axes
+    plane.values = std::move(g.raw);
     const double floor_hu = cs.background_hu - kMaxSectorDrop * std::max(cs.lumen_hu - cs.background_hu, 1.0);
     const SectionImage sharp = deconvolve_section(plane, psf_sigma_mm, p.calcium_deblur_iterations, floor_hu);
     const auto on_plane = [&sharp](const Vec& x) { return sharp.sample(x); };
-    const auto on_ct = [&ct](const Vec& x) { return static_cast<double>(sample_linear(ct, x)); };
     CrossSection again = cs;
     again.area_mm2 = again.calcium_mm2 = again.edge_width_mm = 0;
     measure_rays(on_plane, on_ct, false, cp, r, p, nearby_lumen(cp, r, p, neighbours), again);

@@ -1,18 +1,17 @@
 #include "methods/lumen/section_deconvolution.h"
 
+#include "framework/volume/gaussian_blur.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace stenomap {
 namespace {
 
+// The framework's Gaussian (normalised, +-ceil(3 sigma)) in double.
 std::vector<double> gaussian_taps(double sigma_px) {
-  const int r = std::max(1, static_cast<int>(std::ceil(3 * sigma_px)));
-  std::vector<double> k(2 * r + 1);
-  double sum = 0;
-  for (int i = -r; i <= r; ++i) sum += k[i + r] = std::exp(-0.5 * i * i / (sigma_px * sigma_px));
-  for (double& v : k) v /= sum;
-  return k;
+  const std::vector<float> k = gaussian_kernel(sigma_px);
+  return {k.begin(), k.end()};
 }
 
 // Separable correlation with a symmetric kernel, borders replicated.
