@@ -51,6 +51,11 @@ struct Tube {
   double radius_start = 1.5, radius_end = 1.5;  // mm, linear taper along the arc
   double hu_start = 400, hu_end = 400;          // lumen HU, linear along the arc
   bool of_interest = true;
+  // A side branch, its centreline starting on its parent's: the tube ends flat at its
+  // start instead of in a rounded cap, so the branch opens from the parent's lumen
+  // towards its own side only (a cap of the branch's radius would fill the parent's
+  // lumen all round the junction point, and undo a stenosis of the parent there).
+  bool opens_from_parent = false;
   std::vector<SegmentSpan> segments;            // of_interest only; cover [0, 1]
 };
 

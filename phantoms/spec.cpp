@@ -175,6 +175,7 @@ class SpecParser {
       if (it == s.tubes.end()) r_.fail(n["parent"], fmt::format("unknown parent '{}' (parents are defined before their branches)", parent));
       const double at = n["parent_at"] ? r_.number(n["parent_at"], "parent_at", 0, 1) : 1.0;
       start = it->centreline[static_cast<size_t>(std::lround(at * (it->centreline.size() - 1)))];
+      t.opens_from_parent = true;
     } else if (n["parent_at"]) {
       r_.fail(n["parent_at"], "'parent_at' needs 'parent'");
     }

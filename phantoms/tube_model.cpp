@@ -154,7 +154,12 @@ TubeHit TubeModel::locate(const Vec3& p) const {
   const Sample& s = samples_[hit.sample];
   Vec3 q = p - s.position;
   const double along = q.dot(s.tangent);
-  const bool beyond_end = (hit.sample == 0 && along < 0) || (hit.sample + 1 == static_cast<int>(samples_.size()) && along > 0);
+  const bool before_start = hit.sample == 0 && along < 0;
+  if (before_start && tube_->opens_from_parent) {  // a side branch ends flat at its origin
+    hit.lumen_depth = hit.outer_depth = along;      // within |along| of the tube at most
+    return hit;
+  }
+  const bool beyond_end = before_start || (hit.sample + 1 == static_cast<int>(samples_.size()) && along > 0);
   if (!beyond_end) q -= along * s.tangent;  // rounded caps at the ends
   hit.outer_depth = s.outer_radius - q.norm();
   hit.lumen_depth = s.lumen_radius - (q - s.lumen_offset).norm();

@@ -8,6 +8,7 @@
 #include "framework/util/error.h"
 #include "phantoms/phantom.h"
 #include "phantoms/spec.h"
+#include "tests/phantoms/lumen_measure.h"
 #include "tests/support.h"
 
 using namespace stenomap;
@@ -169,4 +170,38 @@ stenoses:
   const int64_t x = std::llround(idx[0]), y = std::llround(idx[1]), z = std::llround(idx[2]);
   CHECK(nodule.image(x, y, z) == Approx(750));  // plaque.calcium_hu, no PSF here
   CHECK(plain.image(x, y, z) < 100);
+}
+
+TEST_CASE("a side branch opens from its parent's lumen towards its own side only", "[phantoms][spec]") {
+  // A trunk along x (radius 1.6 mm) narrowed by 60 % (lumen radius 0.64 mm) where a
+  // 1.2 mm branch leaves its axis at 60 degrees towards +y. The branch's tube ends flat
+  // at its origin: beyond the trunk's narrowed lumen, on the side away from the branch,
+  // is the trunk's plaque (a rounded cap would paint it lumen out to 1.2 mm), and
+  // towards the branch its lumen opens through the plaque.
+  test::TempDir t;
+  test::write_file(t / "fork.yaml", R"(name: fork
+size: [80, 60, 40]
+spacing: [0.3, 0.3, 0.3]
+vessels:
+  - name: trunk
+    centreline: {type: straight, from: [0, 6, 6], to: [23.7, 6, 6]}
+    radius_mm: 1.6
+  - name: branch
+    parent: trunk
+    parent_at: 0.5
+    centreline: {type: straight, to: [17.85, 16.26, 6]}
+    radius_mm: 1.2
+stenoses:
+  - {vessel: trunk, at: 0.5, obstruction: 0.6, length_mm: 6, profile: flat}
+)");
+  const auto d = generate_phantoms(t / "fork.yaml", 1).front();
+  const Eigen::Vector3d junction(11.85, 6, 6);
+  CHECK(test::mask_at(d.vessel, junction));
+  for (double r : {0.9, 1.1}) {
+    CAPTURE(r);
+    CHECK_FALSE(test::mask_at(d.vessel, junction + Eigen::Vector3d(0, -r, 0)));  // away from the branch
+    CHECK(test::mask_at(d.vessel, junction + Eigen::Vector3d(0.5 * r, 0.866 * r, 0)));  // into it
+  }
+  // The trunk's plaque is where the cap was: the stenosis keeps its narrowing there.
+  CHECK(d.image(static_cast<int64_t>(std::lround(11.85 / 0.3)), static_cast<int64_t>(std::lround((6 - 1.0) / 0.3)), 20) < 200);
 }
