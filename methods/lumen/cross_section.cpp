@@ -39,6 +39,10 @@ constexpr double kMaxSectorDrop = 0.5;
 constexpr double kCoreRadiusMm = 0.3;
 // A neighbouring lumen's blur reaches this far beyond its radius.
 constexpr double kNeighbourHaloMm = 0.5;
+// A sample is in a side branch (NeighbourLumen::by_nearest_axis) when it is nearer to the
+// branch's centreline than to the section's axis by this: the branch's first point lies
+// on the parent's axis, where the two distances tie.
+constexpr double kSplitMarginMm = 0.1;
 
 // The cross-section grid at a centreline point: (2m+1)^2 samples every h mm over
 // [-radius, radius]^2 (the ring and core levels).
@@ -176,14 +180,17 @@ double edge_width_75_25(const RayFan& f, int j, double b, double L, double limit
 // One cross-section by rays (cross_section.h): the limit of each ray, then the
 // partial-volume integral of the lumen fraction up to it, without the calcium's rim.
 // The neighbours' points within reach of a centreline point (their lumen can meet a ray).
+// `rho_mm`: the sample's distance from the section's axis (the ray's origin).
 struct NearbyLumen {
   std::vector<std::array<double, 3>> points;
   std::vector<double> radius;
-  bool inside(const std::array<double, 3>& x) const {
+  std::vector<uint8_t> by_nearest_axis;  // NeighbourLumen::by_nearest_axis
+  bool inside(const std::array<double, 3>& x, double rho_mm) const {
     for (size_t q = 0; q < points.size(); ++q) {
       const double dx = x[0] - points[q][0], dy = x[1] - points[q][1], dz = x[2] - points[q][2];
-      const double r = radius[q] + kNeighbourHaloMm;
-      if (dx * dx + dy * dy + dz * dz < r * r) return true;
+      const double d2 = dx * dx + dy * dy + dz * dz, r = radius[q] + kNeighbourHaloMm;
+      const double nearer = rho_mm - kSplitMarginMm;
+      if (d2 < r * r && (!by_nearest_axis[q] || (nearer > 0 && d2 < nearer * nearer))) return true;
     }
     return false;
   }
@@ -254,7 +261,11 @@ NearbyLumen nearby_lumen(const CentrelinePoint& cp, double r, const CrossSection
       const auto& a = nb.points_mm[q];
       const auto& c = cp.position_mm;
       const double d = std::hypot(a[0] - c[0], a[1] - c[1], a[2] - c[2]);
-      if (d < reach + nb.radius_mm[q]) nearby.points.push_back(a), nearby.radius.push_back(nb.radius_mm[q]);
+      if (d < reach + nb.radius_mm[q]) {
+        nearby.points.push_back(a);
+        nearby.radius.push_back(nb.radius_mm[q]);
+        nearby.by_nearest_axis.push_back(nb.by_nearest_axis);
+      }
     }
   return nearby;
 }
@@ -341,7 +352,7 @@ void measure_rays(const auto& sample, const auto& values, bool one_image, const 
     // A ray that runs into a neighbouring lumen before it ends measures that lumen.
     if (!nearby.points.empty())
       for (int i = 0; i * h <= limit[j] + p.edge_margin_mm && i < f.m && !masked[j]; ++i)
-        masked[j] = nearby.inside(f.position(cp, j, i));
+        masked[j] = nearby.inside(f.position(cp, j, i), i * h);
   }
 
   // Calcium's blurred tail (its blooming) raises the tissue beside it towards the lumen

@@ -78,10 +78,15 @@ struct CrossSection {
 struct NeighbourLumen {
   std::vector<std::array<double, 3>> points_mm;
   std::vector<double> radius_mm;
+  // A side branch leaving this one: its first points lie inside this branch's lumen, so
+  // a sample is in it only where it is also nearer to one of its points than to this
+  // section's axis (the two lumens split at the bisector between their centrelines).
+  bool by_nearest_axis = false;
 };
 
 // A ray that enters a neighbour's lumen before its edge is masked; the area is that of
-// the other rays, scaled to the whole circle (a side branch is measured up to its origin).
+// the other rays, scaled to the whole circle (a side branch is measured up to its origin,
+// and its parent through the junction, on the side away from the branch).
 std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const Branch& branch,
                                                  const CrossSectionParams& p,
                                                  const std::vector<NeighbourLumen>& neighbours = {});

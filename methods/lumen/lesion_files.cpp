@@ -76,7 +76,7 @@ std::string lesions_csv(const LumenProfileResult& r) {
 std::string centrelines_csv(const LumenProfileResult& r) {
   std::string out =
       "branch,parent,point,x,y,z,arc_mm,radius_mm,diameter_mm,reference_mm,degree,lumen_hu,"
-      "background_hu,calcium_mm2\n";
+      "background_hu,calcium_mm2,masked_share\n";
   for (size_t b = 0; b < r.tree.branches.size(); ++b) {
     const Branch& br = r.tree.branches[b];
     for (size_t k = 0; k < br.points.size(); ++k) {
@@ -87,11 +87,12 @@ std::string centrelines_csv(const LumenProfileResult& r) {
                          csv_cell(p.radius_mm));
       if (has) {
         const BranchProfile& pr = r.profiles[b];
-        out += fmt::format(",{},{},{},{},{},{}\n", csv_cell(pr.diameter_mm[k]),
+        out += fmt::format(",{},{},{},{},{},{},{}\n", csv_cell(pr.diameter_mm[k]),
                            csv_cell(pr.reference_mm[k]), csv_cell(pr.degree[k]), csv_cell(pr.sections[k].lumen_hu),
-                           csv_cell(pr.sections[k].background_hu), csv_cell(pr.sections[k].calcium_mm2));
+                           csv_cell(pr.sections[k].background_hu), csv_cell(pr.sections[k].calcium_mm2),
+                           csv_cell(pr.sections[k].masked_share));
       } else {
-        out += ",,,,,,\n";
+        out += ",,,,,,,\n";
       }
     }
   }

@@ -3,7 +3,8 @@
 // reads them back for the reading views:
 //   lesions.json  every lesion (patient-frame mm), the intensity model, notes, provenance
 //   lesions.csv   one row per lesion, plain (provenance in the JSON)
-//   centrelines.csv          branch, parent, point, x, y, z, radius, diameter, reference, degree
+//   centrelines.csv          branch, parent, point, x, y, z, arc, radius, diameter, reference, degree,
+//                            lumen and background HU, calcium area, masked share of the rays
 //   centrelines.mrk.json     a 3D Slicer Markups document: one open curve per branch (LPS)
 #include <nlohmann/json.hpp>
 #include <array>

@@ -125,6 +125,7 @@ LumenProfileParams LumenProfileParams::from(const ParamSet& s) {
   p.map_taper = s.get_float("map_taper");
   p.junction_margin_mm = s.get_float("junction_margin_mm");
   p.mask_neighbours = s.get_bool("mask_neighbours");
+  p.split_junctions = s.get_bool("split_junctions");
   const auto& seeds = s.get_floats("seeds_mm");
   if (seeds.size() % 3 != 0)
     throw usage_error("seeds_mm", fmt::format("expected x,y,z triples in mm, got {} numbers", seeds.size()));
@@ -168,6 +169,7 @@ ParamSchema lumen_profile_params() {
       float_param("merge_gap_mm", 1.0, 0, 20, "mm", "lesion runs closer than this are one lesion"),
       float_param("min_degree", 0.3, 0, 1, "", "lesions with a lower peak degree are not listed"),
       bool_param("mask_neighbours", true, "rays that run into a parent's or child's lumen are masked, so a side branch is measured up to its origin (else its first parent radius + own radius + disc_margin_mm are not measured)"),
+      bool_param("split_junctions", true, "a parent's rays are masked only where they are nearer to a side branch's centreline than to the parent's axis, so the parent is measured through the junction on the side away from the branch (else every ray within the branch's radius + 0.5 mm of its points is masked, and the parent's sections where it leaves go unmeasured)"),
       float_param("junction_margin_mm", 0.5, 0, 10, "mm", "a parent's points within a side branch's radius + this of where it leaves do not fit the reference (its rays into the branch are masked; this is the branch lumen's blur)"),
       float_param("max_masked_share", 0.5, 0, 1, "", "a cross-section with more of its rays masked is not measured"),
       float_param("map_taper", 0.05, 0, 0.5, "", "the map's value falls by this share of the degree from a lesion's centreline to its wall (its peak lies on the centreline)"),
@@ -230,6 +232,7 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
       if (parent < 0) continue;
       neighbours[b].push_back(lumen[parent]);
       neighbours[parent].push_back(lumen[b]);
+      neighbours[parent].back().by_nearest_axis = p.split_junctions;
     }
   std::vector<std::vector<CrossSection>> sections(nb);
   tbb::parallel_for(size_t{0}, nb, [&](size_t b) {

@@ -24,8 +24,9 @@ struct LumenProfileParams {
   LesionParams lesions;
   double min_contrast_fraction = 0;            // a branch's median centre - ring contrast, of lumen - tissue
   bool mask_neighbours = true;                 // rays into a parent's or child's lumen are masked
-  double map_taper = 0;
-  double junction_margin_mm = 0;               // a side branch's radius + this around its origin: no reference fit                        // the map's fall from a lesion's centreline to its wall, of the degree
+  bool split_junctions = true;                 // a parent's rays: masked only nearer a side branch's centreline than its own axis
+  double map_taper = 0;                        // the map's fall from a lesion's centreline to its wall, of the degree
+  double junction_margin_mm = 0;               // a side branch's radius + this around its origin: no reference fit
   std::vector<std::array<double, 3>> seeds_mm;  // keep only trees within 3 mm of one
 
   static LumenProfileParams from(const ParamSet& p);

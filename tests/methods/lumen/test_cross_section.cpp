@@ -116,3 +116,36 @@ TEST_CASE("a side branch is measured up to its origin: rays into the parent's lu
     if (std::abs(s - 2.5) < 1e-9) CHECK(diameter(plain[k]) > diameter(masked[k]) + 0.15);
   }
 }
+
+TEST_CASE("a parent is measured through a side branch's origin, on the side away from the branch", "[lumen][section]") {
+  // Parent: radius 1.5 mm along x, narrowed to 0.9 mm over 10-14 mm; side branch: radius
+  // 1 mm leaving its axis at 45 degrees at x = 12 mm, flat at its origin. With the
+  // branch's points as a ball mask every ray near the origin is masked and the stenosis
+  // goes unmeasured; split at the bisector between the two centrelines, the parent's
+  // rays away from the branch measure it.
+  const double rp = 1.5, rl = 0.9, rc = 1.0, c45 = std::sqrt(0.5);
+  auto v = straight_scene(0.4, [&](double x, double y, double z) {
+    const double along = (x - 12) * c45 + y * c45;
+    const double off = std::hypot((x - 12) - along * c45, y - along * c45, z);
+    const bool in_child = along >= 0 && off < rc;
+    return std::hypot(y, z) < (std::abs(x - 12) < 2 ? rl : rp) || in_child ? 400.0 : -100.0;
+  });
+  NeighbourLumen child;
+  for (double s = 0; s <= 9.0; s += 0.25) child.points_mm.push_back({12 + s * c45, s * c45, 0}), child.radius_mm.push_back(rc);
+  const Branch parent = axis_branch(v, rp);
+  const auto p = section_defaults();
+  NeighbourLumen split = child;
+  split.by_nearest_axis = true;
+  const auto ball = measure_cross_sections(v, parent, p, {child}), by_axis = measure_cross_sections(v, parent, p, {split});
+  const auto plain = measure_cross_sections(v, parent, p);
+  auto diameter = [](const CrossSection& cs) { return 2 * std::sqrt(cs.area_mm2 / std::numbers::pi); };
+  for (size_t k = 0; k < parent.points.size(); ++k) {
+    const double x = parent.points[k].arc_mm;
+    if (x < 11 || x > 13) continue;
+    CAPTURE(x, ball[k].masked_share, by_axis[k].masked_share, diameter(plain[k]), diameter(by_axis[k]));
+    if (std::abs(x - 12) <= 0.5) CHECK(ball[k].masked_share > 0.5);
+    CHECK(by_axis[k].masked_share <= 0.5);
+    CHECK(diameter(by_axis[k]) == Approx(2 * rl).epsilon(0.2));
+    if (x >= 12) CHECK(diameter(plain[k]) > diameter(by_axis[k]) + 0.1);  // the branch's blood
+  }
+}
