@@ -105,20 +105,18 @@ std::vector<Tube> coronary_tree(uint64_t seed) {
   lm.segments = {{5, "LM", 0, 1}};
   tubes.push_back(lm);
 
-  Tube lad = coronary({"LAD", 1.85, 1.05, 418, 360, {{-8, 4}, {-2, -8}, {2, -22}, {4, -34}},
-                             {{6, "proximal LAD", 0, 0.3}, {7, "mid LAD", 0.3, 0.65}, {8, "distal LAD", 0.65, 1}}},
-                            lm_end, rng);
-  lad.opens_from_parent = true;
-  tubes.push_back(lad);
-  Tube lcx = coronary({"LCX", 1.7, 1.1, 416, 365, {{-26, 10}, {-34, 2}, {-38, -10}, {-36, -20}},
-                             {{11, "proximal LCX", 0, 0.45}, {13, "distal LCX", 0.45, 1}}},
-                            lm_end, rng);
-  lcx.opens_from_parent = true;
-  tubes.push_back(lcx);
   auto side_branch = [&](Tube t) {
     t.opens_from_parent = true;
     tubes.push_back(std::move(t));
   };
+  const Tube lad = coronary({"LAD", 1.85, 1.05, 418, 360, {{-8, 4}, {-2, -8}, {2, -22}, {4, -34}},
+                             {{6, "proximal LAD", 0, 0.3}, {7, "mid LAD", 0.3, 0.65}, {8, "distal LAD", 0.65, 1}}},
+                            lm_end, rng);
+  side_branch(lad);
+  const Tube lcx = coronary({"LCX", 1.7, 1.1, 416, 365, {{-26, 10}, {-34, 2}, {-38, -10}, {-36, -20}},
+                             {{11, "proximal LCX", 0, 0.45}, {13, "distal LCX", 0.45, 1}}},
+                            lm_end, rng);
+  side_branch(lcx);
   side_branch(coronary({"D1", 1.15, 0.8, 395, 355, {{6, -6}, {12, -12}, {16, -20}}, {{9, "D1", 0, 1}}},
                        point_at(lad, 0.3), rng));
   side_branch(coronary({"D2", 0.9, 0.7, 380, 350, {{8, -22}, {12, -30}}, {{10, "D2", 0, 1}}}, point_at(lad, 0.62), rng));

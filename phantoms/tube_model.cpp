@@ -156,7 +156,7 @@ TubeHit TubeModel::locate(const Vec3& p) const {
   const double along = q.dot(s.tangent);
   const bool before_start = hit.sample == 0 && along < 0;
   if (before_start && tube_->opens_from_parent) {  // a side branch ends flat at its origin
-    hit.lumen_depth = hit.outer_depth = along;      // within |along| of the tube at most
+    hit.lumen_depth = hit.outer_depth = along;      // the tube is at least |along| away
     return hit;
   }
   const bool beyond_end = before_start || (hit.sample + 1 == static_cast<int>(samples_.size()) && along > 0);

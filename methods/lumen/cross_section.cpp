@@ -177,8 +177,6 @@ double edge_width_75_25(const RayFan& f, int j, double b, double L, double limit
   return -1;
 }
 
-// One cross-section by rays (cross_section.h): the limit of each ray, then the
-// partial-volume integral of the lumen fraction up to it, without the calcium's rim.
 // The neighbours' points within reach of a centreline point (their lumen can meet a ray).
 // `rho_mm`: the sample's distance from the section's axis (the ray's origin).
 struct NearbyLumen {
@@ -186,10 +184,10 @@ struct NearbyLumen {
   std::vector<double> radius;
   std::vector<uint8_t> by_nearest_axis;  // NeighbourLumen::by_nearest_axis
   bool inside(const std::array<double, 3>& x, double rho_mm) const {
+    const double nearer = rho_mm - kSplitMarginMm;  // a side branch's point must be nearer than this
     for (size_t q = 0; q < points.size(); ++q) {
       const double dx = x[0] - points[q][0], dy = x[1] - points[q][1], dz = x[2] - points[q][2];
       const double d2 = dx * dx + dy * dy + dz * dz, r = radius[q] + kNeighbourHaloMm;
-      const double nearer = rho_mm - kSplitMarginMm;
       if (d2 < r * r && (!by_nearest_axis[q] || (nearer > 0 && d2 < nearer * nearer))) return true;
     }
     return false;
@@ -270,6 +268,8 @@ NearbyLumen nearby_lumen(const CentrelinePoint& cp, double r, const CrossSection
   return nearby;
 }
 
+// One cross-section by rays (cross_section.h): the limit of each ray, then the
+// partial-volume integral of the lumen fraction up to it, without the calcium's rim.
 // `sample` finds the rays' ends (the CT, or a calcium section's deblurred plane);
 // `values` is integrated up to them (the CT: the partial-volume integral needs the blur
 // the area is unbiased under), the same image when `one_image`.
