@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <optional>
 
 #include "framework/volume/interpolate.h"
@@ -177,6 +178,24 @@ double edge_width_75_25(const RayFan& f, int j, double b, double L, double limit
   return -1;
 }
 
+// Where a ray's smoothed profile first falls below `level` (interpolated, mm), walking
+// out no further than sample `last`; nullopt where it starts below it (a lumen narrower
+// than the blur: its partial volume is integrated out to its background instead) or
+// does not fall below it by then.
+std::optional<double> local_half_edge(const RayFan& f, int j, double level, int last) {
+  if (f.smooth(j, 0) < level) return std::nullopt;
+  for (int i = 1; i < f.m && i <= last; ++i) {
+    const double s0 = f.smooth(j, i - 1), s1 = f.smooth(j, i);
+    if (s1 < level) return f.h * (i - 1 + (s0 - level) / std::max(s0 - s1, 1e-9));
+  }
+  return std::nullopt;
+}
+
+// The blurred lumen beyond the half level of a straight edge at radius e, per radian:
+// int_e^inf Phi(-(r - e) / s) r dr = e s / sqrt(2 pi) + s^2 / 4 (a step from 1 to 0
+// blurred by a Gaussian of sigma s; the annulus weight r).
+double psf_tail_area(double e, double s) { return e * s / std::sqrt(2 * std::numbers::pi) + 0.25 * s * s; }
+
 // The neighbours' points within reach of a centreline point (their lumen can meet a ray).
 // `rho_mm`: the sample's distance from the section's axis (the ray's origin).
 struct NearbyLumen {
@@ -273,8 +292,10 @@ NearbyLumen nearby_lumen(const CentrelinePoint& cp, double r, const CrossSection
 // `sample` finds the rays' ends (the CT, or a calcium section's deblurred plane);
 // `values` is integrated up to them (the CT: the partial-volume integral needs the blur
 // the area is unbiased under), the same image when `one_image`.
+// `psf_sigma_mm` > 0: a ray that ends at an edge ends at the half level between L and its
+// own background, plus the PSF's tail beyond (cross_section.h, "local half edge").
 void measure_rays(const auto& sample, const auto& values, bool one_image, const CentrelinePoint& centre, double r_loc,
-                  const CrossSectionParams& p, const NearbyLumen& nearby, CrossSection& cs) {
+                  const CrossSectionParams& p, const NearbyLumen& nearby, CrossSection& cs, double psf_sigma_mm = 0) {
   const int nr = std::max(8, p.rays);
   const double h = p.sample_mm, dtheta = 2 * M_PI / nr;
   const double search = r_loc + p.disc_margin_mm;  // the edge lies within
@@ -302,7 +323,9 @@ void measure_rays(const auto& sample, const auto& values, bool one_image, const 
   if (!one_image) f_values = sample_rays(values, cp, nr, h, cs.disc_radius_mm);
   const RayFan& fv = one_image ? f : f_values;
   const double event_hu = section_calcium ? bright_hu : C;
-  std::vector<double> limit(nr, 0.0), b(nr, B), edge_width(nr, -1.0);
+  // limit: where a ray's integral ends; reach: where its background was searched (a
+  // neighbour's lumen met before it masks the ray); tail: the PSF's share beyond limit.
+  std::vector<double> limit(nr, 0.0), reach(nr, 0.0), tail(nr, 0.0), b(nr, B), edge_width(nr, -1.0);
   std::vector<uint8_t> masked(nr, 0);
   std::vector<std::array<double, 2>> calcium;  // in-plane positions of calcium samples
   for (int j = 0; j < nr; ++j) {
@@ -345,13 +368,22 @@ void measure_rays(const auto& sample, const auto& values, bool one_image, const 
       limit[j] = lowest * h;
       b[j] = std::clamp(fv.wide(j, lowest), B - kMaxSectorDrop * contrast, B + kMaxSectorRise * contrast);
       edge_width[j] = edge_width_75_25(f, j, b[j], L, limit[j]);
+      if (psf_sigma_mm > 0) {
+        const auto e = local_half_edge(f, j, 0.5 * (L + b[j]), lowest);
+        if (e) {
+          reach[j] = limit[j];
+          limit[j] = *e;
+          tail[j] = psf_tail_area(*e, psf_sigma_mm) * dtheta;
+        }
+      }
     }
+    if (reach[j] == 0) reach[j] = limit[j];
     const double t = 2 * M_PI * j / nr;
     for (int i = 0; i < f.m; ++i)
       if (f.smooth(j, i) >= C) calcium.push_back({i * h * std::cos(t), i * h * std::sin(t)});
     // A ray that runs into a neighbouring lumen before it ends measures that lumen.
     if (!nearby.points.empty())
-      for (int i = 0; i * h <= limit[j] + p.edge_margin_mm && i < f.m && !masked[j]; ++i)
+      for (int i = 0; i * h <= reach[j] + p.edge_margin_mm && i < f.m && !masked[j]; ++i)
         masked[j] = nearby.inside(f.position(cp, j, i), i * h);
   }
 
@@ -378,6 +410,7 @@ void measure_rays(const auto& sample, const auto& values, bool one_image, const 
       if (!calcium.empty() && fv.smooth(j, i) < L && in_rim(j, i)) continue;
       area += std::clamp((fv.raw(j, i) - b[j]) / std::max(L - b[j], 1.0), -0.5, 1.0) * w;
     }
+    area += tail[j];
     if (holds_calcium)  // the calcium area, for the plaque class: its bright region as scanned
       for (int i = 0; i < fv.m; ++i)
         if (fv.smooth(j, i) >= bright_hu) cs.calcium_mm2 += std::max(0.125 * h, i * h) * h * dtheta;
@@ -477,10 +510,9 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
   return out;
 }
 
-void remeasure_calcium_sections(const Volume<float>& ct, const Branch& branch, const CrossSectionParams& p,
-                                double psf_sigma_mm, const std::vector<NeighbourLumen>& neighbours,
-                                std::vector<CrossSection>& sections) {
-  if (psf_sigma_mm <= 0 || p.calcium_deblur_iterations <= 0) return;
+void remeasure_sections(const Volume<float>& ct, const Branch& branch, const CrossSectionParams& p, double psf_sigma_mm,
+                        const std::vector<NeighbourLumen>& neighbours, std::vector<CrossSection>& sections) {
+  if (psf_sigma_mm <= 0) return;
   const size_t n = std::min(branch.points.size(), sections.size());
   std::vector<double> arc(n), radius(n);
   for (size_t k = 0; k < n; ++k) arc[k] = branch.points[k].arc_mm, radius[k] = branch.points[k].radius_mm;
@@ -488,9 +520,19 @@ void remeasure_calcium_sections(const Volume<float>& ct, const Branch& branch, c
   const auto on_ct = [&ct](const Vec& x) { return static_cast<double>(sample_linear(ct, x)); };
   for (size_t k = 0; k < n; ++k) {
     CrossSection& cs = sections[k];
-    if (!cs.holds_calcium) continue;
     const CentrelinePoint& cp = branch.points[k];
     const double r = std::max(r_local[k], 0.5);
+    if (!cs.holds_calcium) {
+      if (!p.local_half_edge) continue;
+      // The same rays, each ending at its local half level, the PSF's tail added.
+      CrossSection again = cs;
+      again.area_mm2 = again.calcium_mm2 = 0;
+      measure_rays(on_ct, on_ct, true, cp, r, p, nearby_lumen(cp, r, p, neighbours), again, psf_sigma_mm);
+      again.edge_width_mm = cs.edge_width_mm;  // the PSF's evidence stays pass 2's
+      cs = again;
+      continue;
+    }
+    if (p.calcium_deblur_iterations <= 0) continue;
     // The plane image over the rays' reach and 3 sigmas more, deblurred.
     SampledDisc g = sample_disc(on_ct, cp, cs.disc_radius_mm + 3 * psf_sigma_mm, p.sample_mm);
     SectionImage plane;

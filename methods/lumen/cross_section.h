@@ -36,7 +36,16 @@
 // min(distance to a sample >= bright level, distance to a sample below the half level)
 // when that depth is >= 0.15 mm; otherwise from the centreline point (a lumen merged
 // with its calcium into one blob has its centreline through the calcium).
-// Pass 3 (remeasure_calcium_sections), with the scan's PSF sigma s: the plane of every
+// Pass 3 (remeasure_sections), with the scan's PSF sigma s, "local half edge"
+// (local_half_edge): every section that holds no calcium is measured again, and a ray
+// that ends at an edge ends where S first falls below (L + b) / 2, the half level between
+// blood and its own background b, not at b's lowest point; the blurred lumen beyond it is
+// added as a Gaussian edge's tail, (e s / sqrt(2 pi) + s^2 / 4) dtheta. A plaque thinner
+// than edge_margin_mm puts b's lowest point in the fat beyond it, where the plaque
+// between would count as lumen at (P - b) / (L - b); the half level ends the ray at the
+// lumen's own edge. A ray that starts below the half level (a lumen narrower than the
+// blur) still integrates out to b.
+// Pass 3, calcium sections, with the scan's PSF sigma s: the plane of every
 // section holding calcium, sampled every sample_mm to 3 s beyond the rays' reach, is
 // deblurred by Richardson-Lucy (calcium_deblur_iterations steps;
 // section_deconvolution.h). The rays' ends (and their origin) are found on the
@@ -59,6 +68,7 @@ struct CrossSectionParams {
   bool calcium_recentre = false;  // a section holding calcium casts its rays from the lumen's own centre
   int calcium_deblur_iterations = 0;  // Richardson-Lucy steps on a calcium section's plane (0: not deblurred)
   bool lumen_level_without_calcium = false;  // L(s) from the sections that hold no calcium
+  bool local_half_edge = false;  // pass 3: rays end at (L + b) / 2, the PSF's tail added
 };
 
 struct CrossSection {
@@ -91,12 +101,13 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
                                                  const CrossSectionParams& p,
                                                  const std::vector<NeighbourLumen>& neighbours = {});
 
-// Pass 3, once the scan's PSF sigma is known (arc_deconvolution.h): every section that
-// holds calcium is measured again, its rays cast in the plane image deblurred in 2D by
-// Richardson-Lucy with that sigma (section_deconvolution.h); its levels stay.
-void remeasure_calcium_sections(const Volume<float>& ct, const Branch& branch, const CrossSectionParams& p,
-                                double psf_sigma_mm, const std::vector<NeighbourLumen>& neighbours,
-                                std::vector<CrossSection>& sections);
+// Pass 3, once the scan's PSF sigma is known (arc_deconvolution.h); the levels stay:
+// - every section that holds calcium is measured again, its rays cast in the plane image
+//   deblurred in 2D by Richardson-Lucy with that sigma (section_deconvolution.h), when
+//   calcium_deblur_iterations > 0;
+// - every other section is measured again with the local half edge, when local_half_edge.
+void remeasure_sections(const Volume<float>& ct, const Branch& branch, const CrossSectionParams& p, double psf_sigma_mm,
+                        const std::vector<NeighbourLumen>& neighbours, std::vector<CrossSection>& sections);
 
 // A robust statistic of `values` over the points within +-half_window_mm of each
 // point's arc; `q` in [0, 1] is the quantile (0.5: running median).

@@ -116,7 +116,8 @@ LumenProfileParams LumenProfileParams::from(const ParamSet& s) {
                      s.get_float("calcium_factor"), s.get_float("calcium_noise_sigmas"), s.get_float("edge_margin_mm"), s.get_float("calcium_rim_mm"),
                      s.get_float("bright_factor"),
                      static_cast<int>(s.get_int("rays")),              s.get_bool("calcium_recentre"),
-                     static_cast<int>(s.get_int("calcium_deblur_iterations")), s.get_bool("lumen_level_without_calcium")};
+                     static_cast<int>(s.get_int("calcium_deblur_iterations")), s.get_bool("lumen_level_without_calcium"),
+                     s.get_bool("local_half_edge")};
   p.lesions = {s.get_float("reference_window_mm"), s.get_float("healthy_drop"), s.get_float("degree_smooth_mm"),
                s.get_float("run_threshold"),       s.get_float("merge_gap_mm"), s.get_float("min_degree"),
                s.get_float("end_margin_mm"),       s.get_float("T_constrict"),  s.get_float("max_masked_share"),
@@ -157,6 +158,7 @@ ParamSchema lumen_profile_params() {
       int_param("rays", 48, 8, 360, "", "rays per cross-section"),
       int_param("calcium_deblur_iterations", 10, 0, 500, "", "Richardson-Lucy steps deblurring a calcium section's plane image with the scan's PSF before its rays are cast (0: not deblurred)"),
       bool_param("lumen_level_without_calcium", true, "the lumen level along a branch from its cross-sections that hold no calcium (a calcified stenosis's core is raised by the calcium's blur)"),
+      bool_param("local_half_edge", true, "once the scan's PSF is known, a ray ends at the half level between blood and its own background and the PSF's tail beyond is added (else at the background's lowest point within edge_margin_mm, which lies in the fat beyond a plaque thinner than that, and the plaque between counts in part as lumen)"),
       bool_param("calcium_recentre", true, "a cross-section holding calcium casts its rays from the lumen's own centre (the sample deepest inside the blood-level band), not from the centreline point"),
       float_param("bright_factor", 0.1, 0.02, 2, "", "smoothed samples above lumen + factor (lumen - background) are calcium blooming or another bright structure, not lumen"),
       float_param("reference_window_mm", 8, 1, 50, "mm", "half window of the robust reference-diameter fit"),
@@ -241,7 +243,7 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
   // The along-arc blur to undo: declared, or the scan's own from its edges.
   r.psf_sigma_mm = p.lesions.psf_sigma_mm >= 0 ? p.lesions.psf_sigma_mm : psf_sigma_from_sections(sections);
   tbb::parallel_for(size_t{0}, nb, [&](size_t b) {
-    remeasure_calcium_sections(ct, r.tree.branches[b], p.cross_section, r.psf_sigma_mm, neighbours[b], sections[b]);
+    remeasure_sections(ct, r.tree.branches[b], p.cross_section, r.psf_sigma_mm, neighbours[b], sections[b]);
   });
   tbb::parallel_for(size_t{0}, nb, [&](size_t b) {
     r.profiles[b] = branch_profile(r.tree.branches[b], std::move(sections[b]), p.mask_neighbours ? 0.0 : excluded[b],

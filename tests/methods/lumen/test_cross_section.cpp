@@ -149,3 +149,42 @@ TEST_CASE("a parent is measured through a side branch's origin, on the side away
     if (x >= 12) CHECK(diameter(plain[k]) > diameter(by_axis[k]) + 0.1);  // the branch's blood
   }
 }
+
+TEST_CASE("with the scan's PSF a ray ends at its local half level: a plaque thinner than the edge margin is not lumen", "[lumen][section]") {
+  // A 2.6 mm vessel (radius 1.3) in -100 HU fat, narrowed over 4 mm to a lumen of radius
+  // rl by 45 HU plaque; blood 356 HU (a low contrast, where the plaque's share of it is
+  // largest), PSF 0.4 mm. At 50 % the plaque is 0.65 mm thick, under edge_margin_mm
+  // (0.8): the lowest background of each ray lies in the fat beyond it.
+  auto p = section_defaults();
+  const double ro = 1.3, psf = 0.4;
+  auto diameter_at = [&](double rl, bool local) {
+    auto v = straight_scene(0.4, [&](double x, double y, double z) {
+      const double d = std::hypot(y, z);
+      return d < (std::abs(x - 12.6) < 2 ? rl : ro) ? 356.0 : d < ro ? 45.0 : -100.0;
+    }, psf);
+    const Branch b = axis_branch(v, ro);
+    auto cs = measure_cross_sections(v, b, p);
+    if (local) remeasure_sections(v, b, p, psf, {}, cs);
+    const auto& mid = cs[cs.size() / 2];
+    return 2 * std::sqrt(mid.area_mm2 / std::numbers::pi);
+  };
+  p.local_half_edge = true;
+  const double healthy = diameter_at(ro, true);
+  CHECK(healthy == Approx(2 * ro).epsilon(0.04));  // 2.53 mm when written
+  // (rl, the lowest-point rule's excess over the local half edge): 1.42 against 1.36 mm
+  // for 1.3, and 1.22 against 1.03 for 1.04, when written; degrees 43 and 51 % against
+  // 46 and 59 % for 50 and 60 %.
+  for (auto [rl, excess] : {std::pair{0.65, 0.04}, {0.52, 0.12}}) {
+    CAPTURE(rl);
+    const double lowest = diameter_at(rl, false), local = diameter_at(rl, true);
+    CAPTURE(lowest, local);
+    CHECK(local == Approx(2 * rl).epsilon(0.08));
+    CHECK(lowest > local + excess);
+    CHECK(std::abs((1 - local / healthy) - (1 - rl / ro)) <= 0.05);
+  }
+  // A lumen narrower than the blur never reaches its half level: integrated to its
+  // background as before (0.87 mm for 0.78).
+  CHECK(diameter_at(0.39, true) == Approx(diameter_at(0.39, false)));
+  p.local_half_edge = false;
+  CHECK(diameter_at(0.65, true) == Approx(diameter_at(0.65, false)));
+}

@@ -94,7 +94,7 @@ TEST_CASE("a lumen beside calcium, the centreline through their blob: measured f
   auto sections = measure_cross_sections(ct, b, p);
   REQUIRE(sections[mid].holds_calcium);
   const double at_centreline = diameter(centred[mid]), recentred = diameter(sections[mid]);
-  remeasure_calcium_sections(ct, b, p, 0.4, {}, sections);
+  remeasure_sections(ct, b, p, 0.4, {}, sections);
   const double deblurred = diameter(sections[mid]);
   CAPTURE(at_centreline, recentred, deblurred);
   // From the centreline point the rays start in the calcium's blur and the lumen is lost;
@@ -126,7 +126,7 @@ TEST_CASE("a lumen inside a calcium ring (a known limit): the deblurred section 
     const size_t mid = sections.size() / 2;
     REQUIRE(sections[mid].holds_calcium);
     const double blurred = diameter(sections[mid]);
-    remeasure_calcium_sections(ct, b, p, 0.4, {}, sections);
+    remeasure_sections(ct, b, p, 0.4, {}, sections);
     const double sharp = diameter(sections[mid]);
     CAPTURE(blurred, sharp);
     CHECK(sharp > blurred);
@@ -135,7 +135,7 @@ TEST_CASE("a lumen inside a calcium ring (a known limit): the deblurred section 
     // Without steps the pass changes nothing.
     auto again = measure_cross_sections(ct, b, p);
     p.calcium_deblur_iterations = 0;
-    remeasure_calcium_sections(ct, b, p, 0.4, {}, again);
+    remeasure_sections(ct, b, p, 0.4, {}, again);
     CHECK(diameter(again[mid]) == Approx(blurred));
     p.calcium_deblur_iterations = 10;
   }
