@@ -123,20 +123,23 @@ double psf_sigma_from_sections(const std::vector<std::vector<CrossSection>>& sec
   return psf_sigma_from_edge_width(w[w.size() / 2]);
 }
 
-void trim_distal_tail(const Branch& b, BranchProfile& pr, double min_contrast_hu) {
+void trim_tissue_ends(const Branch& b, BranchProfile& pr, double min_contrast_hu) {
   const size_t n = b.points.size();
   if (n == 0) return;
   std::vector<double> contrast(n), arc(n);
   for (size_t k = 0; k < n; ++k)
     contrast[k] = pr.sections[k].centre_hu - pr.sections[k].background_hu, arc[k] = b.points[k].arc_mm;
   const std::vector<double> local = running_quantile(contrast, arc, 1.0, 0.5);
+  auto drop = [&](size_t k) { pr.measurable[k] = 0, pr.degree[k] = pr.area_degree[k] = 0; };
   size_t last = n;  // the last point that is vessel
   for (size_t k = n; k-- > 0;)
     if (local[k] >= min_contrast_hu) {
       last = k;
       break;
     }
-  for (size_t k = last == n ? 0 : last + 1; k < n; ++k) pr.measurable[k] = 0, pr.degree[k] = pr.area_degree[k] = 0;
+  for (size_t k = last == n ? 0 : last + 1; k < n; ++k) drop(k);
+  if (b.parent >= 0 || last == n) return;  // a side branch starts in its parent's lumen
+  for (size_t k = 0; k < n && local[k] < min_contrast_hu; ++k) drop(k);
 }
 
 std::vector<Lesion> find_lesions(const Branch& b, const BranchProfile& pr, const LesionParams& p) {

@@ -64,10 +64,12 @@ BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections
 // median; 0 when fewer than 20 sections have one).
 double psf_sigma_from_sections(const std::vector<std::vector<CrossSection>>& sections);
 
-// The distal tail of a branch where the vessel has ended: from the last point whose
-// centre-to-background contrast (median over +-1 mm) reaches `min_contrast_hu` on, the
-// path runs through tissue (a bridge past the vessel's end); it is not measured.
-void trim_distal_tail(const Branch& b, BranchProfile& profile, double min_contrast_hu);
+// A branch's ends that run through tissue, not vessel, are not measured: after the last
+// point whose centre-to-background contrast (median over +-1 mm) reaches
+// `min_contrast_hu` (a bridge past the vessel's end) and, for a tree's root, before the
+// first one (a root traced in from soft tissue such as a myocardium near the lumen
+// threshold, bridged to the vessel); a side branch starts in its parent's lumen.
+void trim_tissue_ends(const Branch& b, BranchProfile& profile, double min_contrast_hu);
 
 // A run with no healthy measured point after it is where the vessel ends (its distal
 // taper or cap), not a lesion: a stenosis has vessel beyond it. A run at the start is kept

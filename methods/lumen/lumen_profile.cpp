@@ -251,7 +251,7 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
   });
   drop_low_contrast(r, p.min_contrast_fraction);
   for (size_t b = 0; b < r.tree.branches.size(); ++b)
-    trim_distal_tail(r.tree.branches[b], r.profiles[b], p.min_contrast_fraction * (r.model.lumen_hu - r.model.tissue_hu));
+    trim_tissue_ends(r.tree.branches[b], r.profiles[b], p.min_contrast_fraction * (r.model.lumen_hu - r.model.tissue_hu));
   for (size_t b = 0; b < r.tree.branches.size(); ++b) {
     for (Lesion& l : find_lesions(r.tree.branches[b], r.profiles[b], p.lesions)) {
       l.id = static_cast<int>(r.lesions.size()) + 1;

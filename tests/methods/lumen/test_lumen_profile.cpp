@@ -255,11 +255,32 @@ TEST_CASE("a narrowing with no vessel after it is the vessel's end; a tail throu
   for (size_t k = 0; k < n; ++k)
     if (b.points[k].arc_mm > 41) pr.sections[k].centre_hu = 60, pr.sections[k].background_hu = 20;
   CHECK(find_lesions(b, pr, p).size() == 1);  // the noise in the tail passes for vessel
-  trim_distal_tail(b, pr, 250);
+  trim_tissue_ends(b, pr, 250);
   for (size_t k = 0; k < n; ++k)
     if (b.points[k].arc_mm > 42) CHECK_FALSE(pr.measurable[k]);
   CHECK(pr.measurable[100]);
   CHECK(find_lesions(b, pr, p).empty());
+  // A root traced in through a myocardium (centre 110 HU over -90: a contrast of 200, under
+  // 250) for its first 8 mm, bridged to the vessel: that start is not measured, and its
+  // "narrowing" is no lesion. A side branch's start lies in its parent and is kept.
+  auto myocardium_start = [&] {
+    BranchProfile q = profile(0, 7.5);
+    for (size_t k = 0; k < n; ++k)
+      if (b.points[k].arc_mm < 8) q.sections[k].centre_hu = 110, q.sections[k].background_hu = -90;
+    return q;
+  };
+  pr = myocardium_start();
+  CHECK(find_lesions(b, pr, p).size() == 1);
+  trim_tissue_ends(b, pr, 250);
+  for (size_t k = 0; k < n; ++k)
+    if (b.points[k].arc_mm < 7) CHECK_FALSE(pr.measurable[k]);
+  CHECK(pr.measurable[40]);
+  CHECK(find_lesions(b, pr, p).empty());
+  b.parent = 0;
+  pr = myocardium_start();
+  trim_tissue_ends(b, pr, 250);
+  CHECK(pr.measurable[0]);
+  CHECK(find_lesions(b, pr, p).size() == 1);
 }
 
 TEST_CASE("with the GL backend the mask's smoothing runs on the GPU and the lesions are the same", "[lumen][gl]") {
