@@ -3,7 +3,8 @@
 # rays' 0.8 mm background search), at blood contrasts 330-550 HU, noise 25 HU, PSF 0.4 mm.
 # Made on 2026-12-17 to measure how the plaque's share of the contrast, (P - B) / (L - B),
 # pulls a moderate stenosis's degree down (docs/lumen-profile.md, "Known limits"). No
-# parameter was chosen on it:
+# parameter was chosen on it; its c330_045 showed a root traced in through the myocardium
+# (now not measured: trim_tissue_ends):
 #   stenomap bench lesions --suite experiments/phantoms/thin_plaque8.yaml -v
 #   (and --set local_half_edge=false for the rays' lowest-point ends)
 datasets:
