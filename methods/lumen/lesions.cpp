@@ -123,6 +123,14 @@ double psf_sigma_from_sections(const std::vector<std::vector<CrossSection>>& sec
   return psf_sigma_from_edge_width(w[w.size() / 2]);
 }
 
+namespace {
+
+// Diffuse lesions reach 10 mm (issue 13's phantoms): a root's low-contrast start at most
+// this long may be an ostial stenosis's narrow lumen, not tissue.
+constexpr double kLongestLesionMm = 10.0;
+
+}  // namespace
+
 void trim_tissue_ends(const Branch& b, BranchProfile& pr, double min_contrast_hu) {
   const size_t n = b.points.size();
   if (n == 0) return;
@@ -139,7 +147,11 @@ void trim_tissue_ends(const Branch& b, BranchProfile& pr, double min_contrast_hu
     }
   for (size_t k = last == n ? 0 : last + 1; k < n; ++k) drop(k);
   if (b.parent >= 0 || last == n) return;  // a side branch starts in its parent's lumen
-  for (size_t k = 0; k < n && local[k] < min_contrast_hu; ++k) drop(k);
+  size_t first = 0;
+  while (first < n && local[first] < min_contrast_hu) ++first;
+  // A narrow start no longer than the longest lesion is an ostial stenosis, not tissue.
+  if (first == 0 || b.points[first].arc_mm - b.points[0].arc_mm <= kLongestLesionMm) return;
+  for (size_t k = 0; k < first; ++k) drop(k);
 }
 
 std::vector<Lesion> find_lesions(const Branch& b, const BranchProfile& pr, const LesionParams& p) {

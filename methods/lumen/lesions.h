@@ -67,8 +67,9 @@ double psf_sigma_from_sections(const std::vector<std::vector<CrossSection>>& sec
 // A branch's ends that run through tissue, not vessel, are not measured: after the last
 // point whose centre-to-background contrast (median over +-1 mm) reaches
 // `min_contrast_hu` (a bridge past the vessel's end) and, for a tree's root, before the
-// first one (a root traced in from soft tissue such as a myocardium near the lumen
-// threshold, bridged to the vessel); a side branch starts in its parent's lumen.
+// first one when that lies more than 10 mm in (a root traced in from soft tissue such as
+// a myocardium near the lumen threshold, bridged to the vessel; a shorter narrow start
+// may be an ostial stenosis); a side branch starts in its parent's lumen.
 void trim_tissue_ends(const Branch& b, BranchProfile& profile, double min_contrast_hu);
 
 // A run with no healthy measured point after it is where the vessel ends (its distal

@@ -261,23 +261,29 @@ TEST_CASE("a narrowing with no vessel after it is the vessel's end; a tail throu
   CHECK(pr.measurable[100]);
   CHECK(find_lesions(b, pr, p).empty());
   // A root traced in through a myocardium (centre 110 HU over -90: a contrast of 200, under
-  // 250) for its first 8 mm, bridged to the vessel: that start is not measured, and its
-  // "narrowing" is no lesion. A side branch's start lies in its parent and is kept.
-  auto myocardium_start = [&] {
-    BranchProfile q = profile(0, 7.5);
+  // 250) for its first 14 mm, bridged to the vessel: that start is not measured, and its
+  // "narrowing" is no lesion. A low-contrast start no longer than the longest lesion
+  // (10 mm) may be an ostial stenosis and is kept; so is a side branch's start, which lies
+  // in its parent.
+  auto myocardium_start = [&](double to_mm) {
+    BranchProfile q = profile(0, to_mm - 0.5);
     for (size_t k = 0; k < n; ++k)
-      if (b.points[k].arc_mm < 8) q.sections[k].centre_hu = 110, q.sections[k].background_hu = -90;
+      if (b.points[k].arc_mm < to_mm) q.sections[k].centre_hu = 110, q.sections[k].background_hu = -90;
     return q;
   };
-  pr = myocardium_start();
+  pr = myocardium_start(14);
   CHECK(find_lesions(b, pr, p).size() == 1);
   trim_tissue_ends(b, pr, 250);
   for (size_t k = 0; k < n; ++k)
-    if (b.points[k].arc_mm < 7) CHECK_FALSE(pr.measurable[k]);
-  CHECK(pr.measurable[40]);
+    if (b.points[k].arc_mm < 13) CHECK_FALSE(pr.measurable[k]);
+  CHECK(pr.measurable[70]);
   CHECK(find_lesions(b, pr, p).empty());
+  pr = myocardium_start(6);
+  trim_tissue_ends(b, pr, 250);
+  CHECK(pr.measurable[0]);
+  CHECK(find_lesions(b, pr, p).size() == 1);
   b.parent = 0;
-  pr = myocardium_start();
+  pr = myocardium_start(14);
   trim_tissue_ends(b, pr, 250);
   CHECK(pr.measurable[0]);
   CHECK(find_lesions(b, pr, p).size() == 1);
