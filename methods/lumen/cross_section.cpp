@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <optional>
 
 #include "framework/volume/interpolate.h"
+#include "methods/lumen/blurred_disc.h"
 #include "methods/lumen/intensity_model.h"
 #include "methods/lumen/section_deconvolution.h"
 
@@ -191,11 +191,6 @@ std::optional<double> local_half_edge(const RayFan& f, int j, double level, int 
   return std::nullopt;
 }
 
-// The blurred lumen beyond the half level of a straight edge at radius e, per radian:
-// int_e^inf Phi(-(r - e) / s) r dr = e s / sqrt(2 pi) + s^2 / 4 (a step from 1 to 0
-// blurred by a Gaussian of sigma s; the annulus weight r).
-double psf_tail_area(double e, double s) { return e * s / std::sqrt(2 * std::numbers::pi) + 0.25 * s * s; }
-
 // The neighbours' points within reach of a centreline point (their lumen can meet a ray).
 // `rho_mm`: the sample's distance from the section's axis (the ray's origin).
 struct NearbyLumen {
@@ -323,8 +318,9 @@ void measure_rays(const auto& sample, const auto& values, bool one_image, const 
   if (!one_image) f_values = sample_rays(values, cp, nr, h, cs.disc_radius_mm);
   const RayFan& fv = one_image ? f : f_values;
   const double event_hu = section_calcium ? bright_hu : C;
-  // limit: where a ray's integral ends; reach: where its background was searched (a
-  // neighbour's lumen met before it masks the ray); tail: the PSF's share beyond limit.
+  // limit: where a ray's integral ends; reach: where it ends without the local half edge
+  // (its background's lowest point), within which a neighbour's lumen masks it; tail: the
+  // blurred lumen's share beyond limit.
   std::vector<double> limit(nr, 0.0), reach(nr, 0.0), tail(nr, 0.0), b(nr, B), edge_width(nr, -1.0);
   std::vector<uint8_t> masked(nr, 0);
   std::vector<std::array<double, 2>> calcium;  // in-plane positions of calcium samples
@@ -373,7 +369,7 @@ void measure_rays(const auto& sample, const auto& values, bool one_image, const 
         if (e) {
           reach[j] = limit[j];
           limit[j] = *e;
-          tail[j] = psf_tail_area(*e, psf_sigma_mm) * dtheta;
+          tail[j] = blurred_disc_tail_mm2(*e, psf_sigma_mm).value_or(0.0) * dtheta;
         }
       }
     }

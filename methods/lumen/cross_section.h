@@ -39,12 +39,13 @@
 // Pass 3 (remeasure_sections), with the scan's PSF sigma s, "local half edge"
 // (local_half_edge): every section that holds no calcium is measured again, and a ray
 // that ends at an edge ends where S first falls below (L + b) / 2, the half level between
-// blood and its own background b, not at b's lowest point; the blurred lumen beyond it is
-// added as a Gaussian edge's tail, (e s / sqrt(2 pi) + s^2 / 4) dtheta. A plaque thinner
-// than edge_margin_mm puts b's lowest point in the fat beyond it, where the plaque
-// between would count as lumen at (P - b) / (L - b); the half level ends the ray at the
-// lumen's own edge. A ray that starts below the half level (a lumen narrower than the
-// blur) still integrates out to b.
+// blood and its own background b, before b's lowest point, not at that point; the
+// blurred lumen beyond it is added as the tail of a disc blurred by s whose half level
+// lies at e, T(e) dtheta (blurred_disc.h; for a wide lumen a straight edge's,
+// (e s / sqrt(2 pi) + s^2 / 4) dtheta). A plaque thinner than edge_margin_mm puts b's
+// lowest point in the fat beyond it, where the plaque between would count as lumen at
+// (P - b) / (L - b); the half level ends the ray nearer the lumen's own edge. A ray that
+// starts below the half level (a lumen narrower than the blur) still integrates out to b.
 // Pass 3, calcium sections, with the scan's PSF sigma s: the plane of every
 // section holding calcium, sampled every sample_mm to 3 s beyond the rays' reach, is
 // deblurred by Richardson-Lucy (calcium_deblur_iterations steps;
@@ -68,7 +69,7 @@ struct CrossSectionParams {
   bool calcium_recentre = false;  // a section holding calcium casts its rays from the lumen's own centre
   int calcium_deblur_iterations = 0;  // Richardson-Lucy steps on a calcium section's plane (0: not deblurred)
   bool lumen_level_without_calcium = false;  // L(s) from the sections that hold no calcium
-  bool local_half_edge = false;  // pass 3: rays end at (L + b) / 2, the PSF's tail added
+  bool local_half_edge = false;  // pass 3, sections without calcium: edge rays end at (L + b) / 2, the PSF's tail added
 };
 
 struct CrossSection {

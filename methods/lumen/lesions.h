@@ -69,7 +69,8 @@ double psf_sigma_from_sections(const std::vector<std::vector<CrossSection>>& sec
 // `min_contrast_hu` (a bridge past the vessel's end) and, for a tree's root, before the
 // first one when that lies more than 10 mm in (a root traced in from soft tissue such as
 // a myocardium near the lumen threshold, bridged to the vessel; a shorter narrow start
-// may be an ostial stenosis); a side branch starts in its parent's lumen.
+// may be an ostial stenosis); a side branch starts in its parent's lumen (one whose
+// parent was dropped as low contrast is a root).
 void trim_tissue_ends(const Branch& b, BranchProfile& profile, double min_contrast_hu);
 
 // A run with no healthy measured point after it is where the vessel ends (its distal

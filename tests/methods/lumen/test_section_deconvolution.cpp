@@ -132,7 +132,7 @@ TEST_CASE("a lumen inside a calcium ring (a known limit): the deblurred section 
     CHECK(sharp > blurred);
     CHECK(sharp < 2 * r);
     CHECK(sharp == Approx(2 * r).epsilon(0.3));
-    // Without steps the pass changes nothing.
+    // Without steps the pass changes no calcium section.
     auto again = measure_cross_sections(ct, b, p);
     p.calcium_deblur_iterations = 0;
     remeasure_sections(ct, b, p, 0.4, {}, again);
