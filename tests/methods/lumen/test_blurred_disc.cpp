@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <tuple>
 
 #include "methods/lumen/blurred_disc.h"
 
@@ -21,6 +22,14 @@ TEST_CASE("a blurred disc's profile: 1 - exp(-rho^2 / 2) at its centre, and it k
     // Monotone, from the centre out.
     CHECK(blurred_disc_profile(rho, rho) < blurred_disc_profile(0.5 * rho, rho));
     CHECK(blurred_disc_profile(rho + 3, rho) < 0.01);
+  }
+  // Against scipy: p(x; rho) is the Rice CDF at rho with nu = x and sigma 1 (a Gaussian
+  // sample about a point x from the centre falls in the disc), written with
+  //   python3 -c "from scipy.stats import rice; print(rice.cdf(rho, x))"  (SciPy 1.10).
+  for (auto [x, rho, peer] : {std::tuple{0.5, 1.5, 0.630931}, {1.5, 1.5, 0.356284}, {2.5, 1.5, 0.102051},
+                              {1.0, 3.0, 0.956284}, {3.0, 3.0, 0.432520}, {4.0, 3.0, 0.125896}, {2.0, 0.8, 0.049518}}) {
+    CAPTURE(x, rho);
+    CHECK(blurred_disc_profile(x, rho) == Approx(peer).margin(5e-4));
   }
   // A wide disc's half level lies at its edge (to s^2 / 2R).
   CHECK(blurred_disc_profile(6.0 - 1.0 / 12, 6.0) == Approx(0.5).margin(0.01));
