@@ -6,6 +6,7 @@
 
 #include "app/command.h"
 #include "framework/util/error.h"
+#include "framework/util/path_queries.h"
 #include "framework/util/results.h"
 
 namespace stenomap::cli {
@@ -28,7 +29,7 @@ std::array<int, 2> parse_image_size(const std::string& text, int lo, int hi) {
 
 std::optional<double> sidecar_t_constrict(const std::string& map_path) {
   const std::string sidecar = map_path + ".json";
-  if (map_path.empty() || !std::filesystem::exists(sidecar)) return std::nullopt;
+  if (map_path.empty() || !path_exists(sidecar)) return std::nullopt;
   const nlohmann::json j = read_json(sidecar);
   if (!j.contains("T_constrict")) return std::nullopt;
   if (!j["T_constrict"].is_number()) throw usage_error(sidecar, "expected T_constrict as a number in [0, 1]");

@@ -8,6 +8,7 @@
 #include "framework/registry/registry.h"
 #include "framework/util/atomic_file.h"
 #include "framework/util/error.h"
+#include "framework/util/path_queries.h"
 #include "framework/util/results.h"
 #include "phantoms/rasterizer.h"
 #include "phantoms/spec.h"
@@ -31,7 +32,7 @@ std::vector<PhantomSource> list_phantoms(const std::string& name_or_spec, uint64
     return out;
   }
   const std::string ext = full_extension(name_or_spec);
-  if (ext != ".yaml" && ext != ".yml" && !std::filesystem::exists(name_or_spec)) {
+  if (ext != ".yaml" && ext != ".yml" && !path_exists(name_or_spec)) {
     const std::string hint = closest_name(name_or_spec, phantom_names());
     throw usage_error(name_or_spec, fmt::format("not a built-in phantom, a suite or a spec file{}",
                                                 hint.empty() ? " (see `stenomap list phantoms`)" : fmt::format(" (did you mean '{}'?)", hint)));

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "framework/util/error.h"
+#include "framework/util/path_queries.h"
 #include "phantoms/centreline.h"
 #include "phantoms/coronary_anatomy.h"
 #include "phantoms/seeds.h"
@@ -359,7 +360,7 @@ std::vector<Scene> parse_spec_unguarded(const YamlReader& r, const std::string& 
 }  // namespace
 
 std::vector<Scene> load_spec(const std::string& path, uint64_t seed) {
-  if (std::filesystem::is_directory(path)) throw usage_error(path, "is a directory, expected a phantom spec YAML, a built-in phantom or a suite");
+  if (is_directory_path(path)) throw usage_error(path, "is a directory, expected a phantom spec YAML, a built-in phantom or a suite");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw usage_error(path, "cannot read phantom spec (no such file, or not a built-in phantom or suite)");
   std::stringstream ss;

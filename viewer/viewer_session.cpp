@@ -11,6 +11,7 @@
 #include "framework/render/classification.h"
 #include "framework/render/scene_inputs.h"
 #include "framework/util/error.h"
+#include "framework/util/path_queries.h"
 
 namespace stenomap::viewer {
 namespace {
@@ -82,7 +83,7 @@ ViewerSession::ViewerSession(ViewState state) : state_(std::move(state)) {
       lesions_.push_back(row);
     }
   }
-  if (!p.selection.empty() && std::filesystem::exists(p.selection)) {
+  if (!p.selection.empty() && path_exists(p.selection)) {
     loaded_selection_ = read_volume<uint8_t>(p.selection);
     if (loaded_selection_->geometry().size != g.size)
       throw usage_error(p.selection, "expected a selection on the volume's grid");

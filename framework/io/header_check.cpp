@@ -11,6 +11,7 @@
 
 #include "framework/util/atomic_file.h"
 #include "framework/util/error.h"
+#include "framework/util/path_queries.h"
 
 namespace stenomap {
 namespace {
@@ -127,7 +128,7 @@ void check_metaimage(const std::string& path) {
   const std::string data = kv["ElementDataFile"];
   if (data != "LOCAL" && data != "LIST" && data.find('%') == std::string::npos && data.rfind("LIST ", 0) != 0) {
     const std::filesystem::path file = std::filesystem::path(path).parent_path() / data;
-    if (data.empty() || !std::filesystem::is_regular_file(file))
+    if (data.empty() || !is_regular_file_path(file))
       throw runtime_error(path, fmt::format("header ElementDataFile = '{}': expected LOCAL or a data file beside the header, found none",
                                             data));
   }

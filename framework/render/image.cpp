@@ -11,6 +11,7 @@
 
 #include "framework/util/atomic_file.h"
 #include "framework/util/error.h"
+#include "framework/util/path_queries.h"
 
 namespace stenomap::render {
 
@@ -39,7 +40,7 @@ void write_png(const Image& image, const std::string& path) {
 }
 
 Image read_png(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw runtime_error(path, "no such file");
+  if (!is_regular_file_path(path)) throw runtime_error(path, "no such file");
   cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
   if (bgr.empty()) throw runtime_error(path, "not a readable PNG image");
   cv::Mat rgb;

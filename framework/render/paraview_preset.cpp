@@ -8,6 +8,7 @@
 
 #include "framework/util/atomic_file.h"
 #include "framework/util/error.h"
+#include "framework/util/path_queries.h"
 
 namespace stenomap::render {
 namespace {
@@ -65,7 +66,7 @@ TransferFunction1D from_json(const json& preset, const std::string& path) {
 
 TransferFunction1D read_paraview_preset(const std::string& path, const std::string& name) {
   // A folder opens as a stream and then fails on the first read, outside json::parse.
-  if (std::filesystem::is_directory(path)) throw runtime_error(path, "is a directory, expected a ParaView JSON colormap preset");
+  if (is_directory_path(path)) throw runtime_error(path, "is a directory, expected a ParaView JSON colormap preset");
   std::ifstream in(path);
   if (!in) throw runtime_error(path, "no such file (expected a ParaView JSON colormap preset)");
   json doc;

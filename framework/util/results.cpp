@@ -8,6 +8,7 @@
 
 #include "framework/util/atomic_file.h"
 #include "framework/util/error.h"
+#include "framework/util/path_queries.h"
 #include "framework/util/provenance.h"
 
 namespace stenomap {
@@ -20,7 +21,7 @@ void write_result_json(const std::string& path, nlohmann::json result, const nlo
 }
 
 nlohmann::json read_json(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw runtime_error(path, "no such file");
+  if (!is_regular_file_path(path)) throw runtime_error(path, "no such file");
   std::ifstream in(path);
   try {
     return nlohmann::json::parse(in);

@@ -8,6 +8,7 @@
 
 #include "framework/util/atomic_file.h"
 #include "framework/util/error.h"
+#include "framework/util/path_queries.h"
 
 namespace stenomap {
 
@@ -74,7 +75,7 @@ std::shared_ptr<const EigenFields> EigenFieldCache::get(const Volume<float>& ima
     ensure_directory(disk_dir_);
     path = (std::filesystem::path(disk_dir_) / (key + ".eig")).string();
   }
-  if (!path.empty() && std::filesystem::exists(path) && load(path, image.geometry(), opt.gradient, *fields)) {
+  if (!path.empty() && path_exists(path) && load(path, image.geometry(), opt.gradient, *fields)) {
     ++hits_;
   } else {
     *fields = compute_eigen_fields(image, opt, input);

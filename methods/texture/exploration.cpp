@@ -11,6 +11,7 @@
 #include "framework/render/renderer.h"
 #include "framework/util/atomic_file.h"
 #include "framework/util/error.h"
+#include "framework/util/path_queries.h"
 #include "framework/util/progress.h"
 #include "framework/util/results.h"
 #include "methods/texture/parallel_coordinates.h"
@@ -37,7 +38,7 @@ nlohmann::json cache_key(const ExploreInput& in, const ExploreConfig& c) {
 FeatureTable features_for(const ExploreInput& in, const ExploreConfig& c, const std::string& dir, nlohmann::json& info) {
   const std::string path = (std::filesystem::path(dir) / "features.sft").string();
   const nlohmann::json key = cache_key(in, c);
-  if (c.cache && std::filesystem::exists(path)) {
+  if (c.cache && path_exists(path)) {
     FeatureTable cached = load_feature_table(path);
     if (cached.options == key && cached.geometry.same_grid(in.image.geometry())) {
       info["cached"] = true;

@@ -12,6 +12,7 @@
 #include "framework/registry/parameter.h"
 #include "framework/render/paraview_preset.h"
 #include "framework/util/error.h"
+#include "framework/util/path_queries.h"
 
 namespace stenomap::texture {
 
@@ -243,7 +244,7 @@ ExploreConfig parse_explore_config(const std::string& text, const std::string& n
 }
 
 ExploreConfig load_explore_config(const std::string& path) {
-  if (std::filesystem::is_directory(path)) throw usage_error(path, "is a directory, expected an explore config YAML");
+  if (is_directory_path(path)) throw usage_error(path, "is a directory, expected an explore config YAML");
   std::ifstream in(path);
   if (!in) throw usage_error(path, "cannot read the explore config");
   std::stringstream s;
