@@ -148,6 +148,19 @@ TEST_CASE("a parent is measured through a side branch's origin, on the side away
     CHECK(diameter(by_axis[k]) == Approx(2 * rl).epsilon(0.2));
     if (x >= 12) CHECK(diameter(plain[k]) > diameter(by_axis[k]) + 0.1);  // the branch's blood
   }
+  // The PSF pass (local half edge) masks the same rays: a ray's neighbour search runs to
+  // where it ended before, not to its half level. Sections, calcium flags and edge widths
+  // stay; the areas stay within the pass's correction.
+  auto again = by_axis;
+  remeasure_sections(v, parent, p, 0.4, {split}, again);
+  REQUIRE(again.size() == by_axis.size());
+  for (size_t k = 0; k < again.size(); ++k) {
+    CAPTURE(parent.points[k].arc_mm);
+    CHECK(again[k].masked_share == by_axis[k].masked_share);
+    CHECK(again[k].holds_calcium == by_axis[k].holds_calcium);
+    CHECK(again[k].edge_width_mm == by_axis[k].edge_width_mm);
+    CHECK(diameter(again[k]) == Approx(diameter(by_axis[k])).epsilon(0.15));
+  }
 }
 
 TEST_CASE("with the scan's PSF a ray ends at its local half level: a plaque thinner than the edge margin is not lumen", "[lumen][section]") {
