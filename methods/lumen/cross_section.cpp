@@ -288,7 +288,8 @@ NearbyLumen nearby_lumen(const CentrelinePoint& cp, double r, const CrossSection
 // `values` is integrated up to them (the CT: the partial-volume integral needs the blur
 // the area is unbiased under), the same image when `one_image`.
 // `psf_sigma_mm` > 0: a ray that ends at an edge ends at the half level between L and its
-// own background, plus the PSF's tail beyond (cross_section.h, "local half edge").
+// own background, plus the tail of a disc blurred by the PSF beyond (cross_section.h,
+// "local half edge").
 void measure_rays(const auto& sample, const auto& values, bool one_image, const CentrelinePoint& centre, double r_loc,
                   const CrossSectionParams& p, const NearbyLumen& nearby, CrossSection& cs, double psf_sigma_mm = 0) {
   const int nr = std::max(8, p.rays);
@@ -351,7 +352,7 @@ void measure_rays(const auto& sample, const auto& values, bool one_image, const 
         const double g = f.smooth(j, std::min(i + 1, f.m - 1)) - f.smooth(j, std::max(i - 1, 0));
         if (g > rise) rise = g, steepest = i;
       }
-      limit[j] = steepest * h;
+      limit[j] = reach[j] = steepest * h;
     } else {
       // The background's lowest point within edge_margin_mm beyond the edge, before a
       // neighbouring structure's blur rises: the tissue that touches the lumen (fat,
@@ -361,19 +362,17 @@ void measure_rays(const auto& sample, const auto& values, bool one_image, const 
       int lowest = i0;
       for (int i = i0; i <= i1; ++i)
         if (f.wide(j, i) < f.wide(j, lowest)) lowest = i;
-      limit[j] = lowest * h;
+      limit[j] = reach[j] = lowest * h;
       b[j] = std::clamp(fv.wide(j, lowest), B - kMaxSectorDrop * contrast, B + kMaxSectorRise * contrast);
       edge_width[j] = edge_width_75_25(f, j, b[j], L, limit[j]);
       if (psf_sigma_mm > 0) {
         const auto e = local_half_edge(f, j, 0.5 * (L + b[j]), lowest);
         if (e) {
-          reach[j] = limit[j];
           limit[j] = *e;
           tail[j] = blurred_disc_tail_mm2(*e, psf_sigma_mm).value_or(0.0) * dtheta;
         }
       }
     }
-    if (reach[j] == 0) reach[j] = limit[j];
     const double t = 2 * M_PI * j / nr;
     for (int i = 0; i < f.m; ++i)
       if (f.smooth(j, i) >= C) calcium.push_back({i * h * std::cos(t), i * h * std::sin(t)});
@@ -522,9 +521,8 @@ void remeasure_sections(const Volume<float>& ct, const Branch& branch, const Cro
       if (!p.local_half_edge) continue;
       // The same rays, each ending at its local half level, the PSF's tail added.
       CrossSection again = cs;
-      again.area_mm2 = again.calcium_mm2 = 0;
+      again.calcium_mm2 = 0;  // summed by measure_rays
       measure_rays(on_ct, on_ct, true, cp, r, p, nearby_lumen(cp, r, p, neighbours), again, psf_sigma_mm);
-      again.edge_width_mm = cs.edge_width_mm;  // the PSF's evidence stays pass 2's
       cs = again;
       continue;
     }
