@@ -197,10 +197,15 @@ std::vector<CentrelinePoint> smooth_and_resample(const std::vector<Vec>& raw, do
 struct Traced {
   std::vector<RawBranch> branches;
   std::vector<size_t> voxels;  // the component's
+  size_t root = 0;             // the root's voxel (grid index)
+  bool anchored = false;       // rooted at a wide structure (the aorta)
 };
 
+// `preferred_roots` (grid indices): a component without a wide structure within 3 mm is
+// rooted at the first of them it holds, else at an end of its longest path.
 std::vector<Traced> trace_all(const Volume<uint8_t>& lumen, const Volume<float>& depth_mm,
-                              const Volume<float>& to_wide, const CentrelineParams& p) {
+                              const Volume<float>& to_wide, const CentrelineParams& p,
+                              const std::vector<size_t>& preferred_roots = {}) {
   const auto comps = connected_components(lumen);
   std::vector<Traced> out(comps.size());
   // One grid of local indices for all components: they are disjoint, and a mask
@@ -219,6 +224,11 @@ std::vector<Traced> trace_all(const Volume<uint8_t>& lumen, const Volume<float>&
       for (size_t v = 0; v < c.voxels.size(); ++v)
         if (to_wide[c.voxels[v]] < best) best = to_wide[c.voxels[v]], root = static_cast<int32_t>(v);
     }
+    out[ci].anchored = root >= 0;
+    for (size_t i = 0; root < 0 && i < preferred_roots.size(); ++i) {
+      const int32_t w = local[preferred_roots[i]];
+      if (w >= 0 && static_cast<size_t>(w) < c.voxels.size() && c.voxels[w] == preferred_roots[i]) root = w;
+    }
     if (root < 0) {
       std::vector<double> ones(c.voxels.size(), 1.0), g;
       const int32_t deepest = static_cast<int32_t>(std::max_element(depth.begin(), depth.end()) - depth.begin());
@@ -231,6 +241,7 @@ std::vector<Traced> trace_all(const Volume<uint8_t>& lumen, const Volume<float>&
     }
     out[ci].branches = teasar(c, depth, root, p.min_branch_mm);
     out[ci].voxels = comps[ci];
+    out[ci].root = comps[ci][root];
   });
   return out;
 }
@@ -290,7 +301,7 @@ void draw_bridge(Volume<uint8_t>& mask, const Vec& a, const Vec& b) {
 }  // namespace
 
 CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume<float>& to_wide,
-                                   const CentrelineParams& p) {
+                                   const CentrelineParams& p, const Volume<float>* ct) {
   CentrelineTree tree;
   const Geometry& g = lumen_in.geometry();
   Volume<uint8_t> lumen = lumen_in.clone();
@@ -340,10 +351,82 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
     draw_bridge(lumen, ends[c.a].at, ends[c.b].at);
     bridges.push_back({ends[c.a].at, ends[c.b].at});
   }
+  // Side bridges: a stenosis at a side branch's origin cuts the branch off its parent's
+  // lumen, and no end of the parent points back at it. An end of a tree that is not
+  // rooted at a wide structure, bright along its centreline, is bridged to the nearest
+  // centreline voxel of a larger tree whose lumen surface lies within max_gap_mm in the
+  // end's cone; the merged tree keeps the larger one's root.
+  std::vector<size_t> preferred_roots;
+  {
+    std::vector<size_t> set_size(traced.size(), 0);
+    std::vector<uint8_t> set_anchored(traced.size(), 0), child_done(traced.size(), 0);
+    for (size_t ci = 0; ci < traced.size(); ++ci) {
+      set_size[find(ci)] += traced[ci].voxels.size();
+      if (traced[ci].anchored) set_anchored[find(ci)] = 1;
+    }
+    // Noise in the myocardium of a low-contrast scan leaves fragments just above the
+    // lumen threshold; a vessel cut off at its origin is bright along its centre.
+    auto bright_enough = [&](const Traced& t) {
+      if (!ct) return false;
+      std::vector<float> hu;
+      for (const RawBranch& rb : t.branches)
+        for (int32_t v : rb.path) hu.push_back((*ct)[t.voxels[v]]);
+      if (hu.empty()) return false;
+      std::nth_element(hu.begin(), hu.begin() + hu.size() / 2, hu.end());
+      return hu[hu.size() / 2] >= p.side_bridge_min_hu;
+    };
+    struct Side {
+      double score;
+      size_t end, component;
+      Vec at;
+    };
+    std::vector<Side> sides;
+    for (size_t i = 0; i < ends.size(); ++i) {
+      const size_t si = find(ends[i].component);
+      if (used[i] || set_anchored[si] || !bright_enough(traced[ends[i].component])) continue;
+      Side best{kInf, i, 0, {}};
+      for (size_t cj = 0; cj < traced.size(); ++cj) {
+        if (find(cj) == si || set_size[find(cj)] <= set_size[si]) continue;
+        Side in_cone{kInf, i, cj, {}};
+        double nearest_gap = kInf, nearest_cos = -1;
+        for (const RawBranch& rb : traced[cj].branches)
+          for (int32_t v : rb.path) {
+            const size_t gi = traced[cj].voxels[v];
+            const Vec q = physical(g, gi), d = sub(q, ends[i].at);
+            const double l = norm(d), gap = l - depth[gi];
+            if (l <= 0) continue;
+            const double c = dot(ends[i].out, d) / l;
+            if (gap < nearest_gap) nearest_gap = gap, nearest_cos = c;
+            // Within the end's cone, as for the bridges between ends.
+            if (gap > p.max_gap_mm || c < (gap < 3.0 ? cos_short : cos_max)) continue;
+            const double score = std::max(gap, 0.0) * (2.0 - c) + 1e-3 * l;
+            if (score < in_cone.score) in_cone = {score, i, cj, q};
+          }
+        // The end faces the tree where it is nearest (70 degrees): not a vessel that
+        // runs alongside it and ends there.
+        if (nearest_cos >= cos_short && in_cone.score < best.score) best = in_cone;
+      }
+      if (std::isfinite(best.score)) sides.push_back(best);
+    }
+    std::sort(sides.begin(), sides.end(), [](const auto& x, const auto& y) { return x.score < y.score; });
+    std::vector<size_t> pre_side(traced.size());
+    for (size_t ci = 0; ci < traced.size(); ++ci) pre_side[ci] = find(ci);
+    for (const Side& sd : sides) {
+      const size_t child = pre_side[ends[sd.end].component];
+      if (child_done[child]) continue;
+      const size_t a = find(ends[sd.end].component), b = find(sd.component);
+      if (a == b) continue;
+      root[a] = b;
+      child_done[child] = 1;
+      draw_bridge(lumen, ends[sd.end].at, sd.at);
+      bridges.push_back({ends[sd.end].at, sd.at});
+      preferred_roots.push_back(traced[sd.component].root);
+    }
+  }
   tree.bridges = static_cast<int>(bridges.size());
   if (!bridges.empty()) {
     depth = distance_to_background_mm(lumen);
-    traced = trace_all(lumen, depth, to_wide, p);
+    traced = trace_all(lumen, depth, to_wide, p, preferred_roots);
   }
 
   // Branches in the patient frame, smoothed and resampled.

@@ -14,11 +14,18 @@
 // Gaps: a severe stenosis or an occlusion cuts the mask in two. An end of one
 // component is bridged to an end of another when they lie within max_gap_mm and both
 // ends point at each other within 45 degrees (70 below 3 mm, where a ragged end's
-// direction is poorly defined); the bridge is drawn into the mask and the
-// trees are traced again, so the centreline runs straight through the gap.
+// direction is poorly defined). A stenosis at a side branch's origin cuts the branch
+// off its parent's side, where no end points back: an end of a tree that is not rooted
+// at a wide structure, whose centreline's median CT is at least side_bridge_min_hu, is
+// bridged to the nearest centreline voxel of a larger tree whose lumen surface lies
+// within max_gap_mm in the end's cone, when the end also faces that tree where it is
+// nearest (within 70 degrees: not a vessel that runs alongside it); a side bridge, and
+// the merged tree keeps the larger one's root. Bridges are drawn into the mask and the trees are traced again, so the
+// centreline runs straight through the gap.
 // Each branch is smoothed along its arc (Gaussian, smooth_mm) and resampled every
 // step_mm; tangents are central differences.
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "framework/volume/volume.h"
@@ -27,6 +34,8 @@ namespace stenomap {
 
 struct CentrelineParams {
   double min_branch_mm = 0, max_gap_mm = 0, smooth_mm = 0, step_mm = 0;
+  // Side bridges only for trees this bright along their centreline (HU; needs the CT).
+  double side_bridge_min_hu = std::numeric_limits<double>::infinity();
 };
 
 struct CentrelinePoint {
@@ -51,8 +60,8 @@ struct CentrelineTree {
 };
 
 // `to_wide_mm` (may be empty): distance to the structures the coronaries leave (aorta),
-// for the roots.
+// for the roots. `ct` (may be null: no side bridges): the scan in HU.
 CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen, const Volume<float>& to_wide_mm,
-                                   const CentrelineParams& p);
+                                   const CentrelineParams& p, const Volume<float>* ct = nullptr);
 
 }  // namespace stenomap

@@ -1,0 +1,136 @@
+// Centreline trees from lumen masks: a side branch cut off at its origin by a stenosis is
+// bridged to its parent's side (a side bridge) when it is bright, faces the parent and is
+// not a vessel that runs alongside.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "methods/lumen/centreline_tree.h"
+
+using namespace stenomap;
+
+namespace {
+
+using Vec = std::array<double, 3>;
+
+double distance(const Vec& a, const Vec& b) { return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]); }
+
+// Distance from p to the segment a-b.
+double to_segment(const Vec& p, const Vec& a, const Vec& b) {
+  Vec ab{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, ap{p[0] - a[0], p[1] - a[1], p[2] - a[2]};
+  const double t = std::clamp((ab[0] * ap[0] + ab[1] * ap[1] + ab[2] * ap[2]) / (ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2]), 0.0, 1.0);
+  return distance(p, {a[0] + t * ab[0], a[1] + t * ab[1], a[2] + t * ab[2]});
+}
+
+struct Tube {
+  Vec a, b;
+  double radius, hu;
+};
+
+struct Scene {
+  Volume<uint8_t> mask;
+  Volume<float> ct;
+};
+
+// 0.4 mm voxels; a voxel is lumen when its centre lies inside a tube; the CT is the tube's
+// HU there and -100 (fat) elsewhere.
+Scene scene(const std::vector<Tube>& tubes) {
+  Geometry g;
+  g.size = {100, 80, 40};
+  g.spacing = {0.4, 0.4, 0.4};
+  Scene s{Volume<uint8_t>(g), Volume<float>(g)};
+  for (int64_t z = 0; z < g.size[2]; ++z)
+    for (int64_t y = 0; y < g.size[1]; ++y)
+      for (int64_t x = 0; x < g.size[0]; ++x) {
+        const Vec p = g.to_physical({double(x), double(y), double(z)});
+        s.ct(x, y, z) = -100.f;
+        for (const Tube& t : tubes)
+          if (to_segment(p, t.a, t.b) <= t.radius) {
+            s.mask(x, y, z) = 1;
+            s.ct(x, y, z) = static_cast<float>(t.hu);
+          }
+      }
+  return s;
+}
+
+CentrelineParams params() {
+  CentrelineParams p;
+  p.min_branch_mm = 4;
+  p.max_gap_mm = 10;
+  p.smooth_mm = 0.6;
+  p.step_mm = 0.25;
+  p.side_bridge_min_hu = -100 + 0.75 * (400 + 100);  // lumen 400, tissue -100
+  return p;
+}
+
+int roots(const CentrelineTree& t) {
+  int n = 0;
+  for (const Branch& b : t.branches) n += b.parent < 0;
+  return n;
+}
+
+// The parent runs along x at y = 14, z = 8 (radius 1.5 mm), for 29 mm. The side branch leaves it at
+// x = 12 at 40 degrees; its first 4.5 mm (2.2 mm beyond the parent's surface) are cut.
+const Vec kOrigin{12, 14, 8};
+const Vec kSideDir{std::cos(40 * M_PI / 180), std::sin(40 * M_PI / 180), 0};
+Vec along_side(double s) { return {kOrigin[0] + s * kSideDir[0], kOrigin[1] + s * kSideDir[1], kOrigin[2]}; }
+const Tube kParent{{1, 14, 8}, {30, 14, 8}, 1.5, 400};
+
+}  // namespace
+
+TEST_CASE("a side branch cut off at its origin is bridged to its parent's side and joins its tree", "[lumen][centreline]") {
+  const Scene s = scene({kParent, {along_side(4.5), along_side(24), 0.9, 400}});
+  const CentrelineTree t = extract_centrelines(s.mask, Volume<float>(), params(), &s.ct);
+  CHECK(t.bridges == 1);
+  REQUIRE(roots(t) == 1);
+  // The merged tree keeps the parent's root (one of its ends), not the side branch's end
+  // (the end of its longest path, 34 mm from the parent's start against 29).
+  const Vec root = t.branches[0].points.front().position_mm;
+  CHECK(std::min(distance(root, kParent.a), distance(root, kParent.b)) < 2.0);
+  // A branch ends at the side branch's far end and runs through the gap along its axis
+  // (TEASAR makes the longer way from the root the first branch, here through the
+  // junction into the side branch, so the side branch need not be a child).
+  const Branch* side = nullptr;
+  for (const Branch& b : t.branches)
+    if (distance(b.points.back().position_mm, along_side(24)) < 1.5) side = &b;
+  REQUIRE(side != nullptr);
+  CHECK(side->bridged);
+  for (double at : {3.0, 3.5, 4.5, 10.0}) {  // the gap: 2.3-3.6 mm (the cut tube's cap)
+    double nearest = 1e9;
+    for (const auto& pt : side->points) nearest = std::min(nearest, distance(pt.position_mm, along_side(at)));
+    INFO("at " << at << " mm along the side branch");
+    CHECK(nearest < 0.6);
+  }
+  // The parent stays whole: a branch of the tree covers both of its ends.
+  bool start = false, end = false;
+  for (const Branch& b : t.branches)
+    for (const auto& pt : b.points) {
+      start |= distance(pt.position_mm, kParent.a) < 1.5;
+      end |= distance(pt.position_mm, kParent.b) < 1.5;
+    }
+  CHECK(start);
+  CHECK(end);
+}
+
+TEST_CASE("no side bridge for a dim fragment, without the CT, or for a vessel that runs alongside", "[lumen][centreline]") {
+  SECTION("a fragment just above the lumen threshold (noise in the myocardium)") {
+    const Scene s = scene({kParent, {along_side(4.5), along_side(24), 0.9, 180}});
+    const CentrelineTree t = extract_centrelines(s.mask, Volume<float>(), params(), &s.ct);
+    CHECK(t.bridges == 0);
+    CHECK(roots(t) == 2);
+  }
+  SECTION("without the CT") {
+    const Scene s = scene({kParent, {along_side(4.5), along_side(24), 0.9, 400}});
+    const CentrelineTree t = extract_centrelines(s.mask, Volume<float>(), params(), nullptr);
+    CHECK(t.bridges == 0);
+    CHECK(roots(t) == 2);
+  }
+  SECTION("a parallel vessel 5 mm beside the parent, ending beside it") {
+    // Its end at x = 18 points along -x; the parent lies within the 45 degree cone from
+    // x <= 13, but where it is nearest it lies at 90 degrees.
+    const Scene s = scene({kParent, {{18, 19, 8}, {30, 19, 8}, 0.9, 400}});
+    const CentrelineTree t = extract_centrelines(s.mask, Volume<float>(), params(), &s.ct);
+    CHECK(t.bridges == 0);
+    CHECK(roots(t) == 2);
+  }
+}
