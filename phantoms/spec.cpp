@@ -29,6 +29,30 @@ const std::vector<std::string> kNoduleKeys{"vessel", "segment", "at", "diameter_
 const std::vector<std::string> kStenosisKeys{"vessel", "segment", "at", "obstruction", "length_mm",
                                              "profile", "eccentricity", "angle_deg", "plaque"};
 
+// The arc (mm) along `t` from its start to its first point outside every other tube's
+// lumen: a coronary starts inside the aorta, a side branch on its parent's centreline.
+// A tube's lumen is the ball of its radius around its centreline samples.
+double arc_where_it_leaves_other_lumens(const Scene& s, const Tube& t) {
+  auto inside_other = [&](const Vec3& p) {
+    for (const Tube& o : s.tubes) {
+      if (&o == &t || o.centreline.empty()) continue;
+      const size_t n = o.centreline.size();
+      for (size_t k = 0; k < n; ++k) {
+        const double f = n > 1 ? double(k) / (n - 1) : 0.0;
+        const double r = o.radius_start + f * (o.radius_end - o.radius_start);
+        if ((o.centreline[k] - p).squaredNorm() < r * r) return true;
+      }
+    }
+    return false;
+  };
+  double arc = 0;
+  for (size_t k = 0; k < t.centreline.size(); ++k) {
+    if (k > 0) arc += (t.centreline[k] - t.centreline[k - 1]).norm();
+    if (!inside_other(t.centreline[k])) return arc;
+  }
+  return arc;
+}
+
 class SpecParser {
  public:
   SpecParser(const YamlReader& r, uint64_t seed) : r_(r), seed_(seed) {}
@@ -262,6 +286,21 @@ class SpecParser {
     if (centre - st.length_mm / 2 < -1e-6 || centre + st.length_mm / 2 > length + 1e-6)
       r_.fail(n, fmt::format("a {:g} mm stenosis centred {:.1f} mm along vessel '{}' does not fit in its {:.1f} mm", st.length_mm,
                              centre, st.vessel, length));
+    // A narrowing inside the aorta's or a parent's lumen is filled by that lumen: the
+    // scan shows nothing there, and its truth would mark a lesion no reader can see.
+    const double leaves = arc_where_it_leaves_other_lumens(s, *it);
+    if (centre < leaves) {
+      double least = leaves / length;  // the least 'at', in the units it was given
+      std::string of = "of the vessel";
+      for (const auto& seg : it->segments)
+        if (n["segment"] && seg.id == r_.integer(n["segment"], "segment", 1, 65535) && seg.to > seg.from) {
+          least = (least - seg.from) / (seg.to - seg.from);
+          of = fmt::format("of segment {}", seg.id);
+        }
+      r_.fail(n, fmt::format("a stenosis centred {:.1f} mm along vessel '{}' lies inside another vessel's lumen (the aorta's or its "
+                             "parent's, which '{}' leaves {:.1f} mm along): the scan shows no narrowing there; expected 'at' >= {:.3f} {}",
+                             centre, st.vessel, st.vessel, leaves, least, of));
+    }
     return st;
   }
 

@@ -5,6 +5,8 @@
 # along the main vessels, and calcium nodules that narrow nothing. Not used to choose a
 # parameter:
 #   stenomap bench lesions --suite experiments/phantoms/diag16.yaml -v
+# (sixth session: diag16_14's D1 stenosis, drawn at 0.19, lay inside the LAD's lumen; at 0.41
+# it starts at the ostium, since the generator refuses a stenosis centred inside another lumen)
 datasets:
   - name: diag16_01
     template: left_coronary
@@ -124,7 +126,7 @@ datasets:
     spacing: [0.36, 0.36, 0.52]
     imaging: {noise_hu: 24, noise_correlation_mm: 0.3, blur_mm: 0.40}
     stenoses:
-      - {vessel: D1, at: 0.19, obstruction: 0.6, length_mm: 5, plaque: noncalcified, eccentricity: 0.3, angle_deg: 210}
+      - {vessel: D1, at: 0.41, obstruction: 0.6, length_mm: 5, plaque: noncalcified, eccentricity: 0.3, angle_deg: 210}
     calcium_nodules:
       - {vessel: LAD, at: 0.70, diameter_mm: 1.3, angle_deg: 240}
   - name: diag16_15

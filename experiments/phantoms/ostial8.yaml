@@ -4,6 +4,8 @@
 # correlated noise 20-35 HU, PSF 0.35-0.45 mm, every plaque type. Written before it was
 # run; a diagnostic like diag12 and diag16, not used to choose a parameter:
 #   stenomap bench lesions --suite experiments/phantoms/ostial8.yaml -v
+# (its first run showed three of them centred inside the aorta, where the scan showed no
+# narrowing; the generator now refuses that, and ostial8_04, _05 and _08 start at the ostium)
 datasets:
   - name: ostial8_01
     template: left_coronary
@@ -32,14 +34,14 @@ datasets:
     spacing: [0.4, 0.4, 0.45]
     imaging: {noise_hu: 35, noise_correlation_mm: 0.4, blur_mm: 0.4}
     stenoses:
-      - {vessel: LM, at: 0.25, obstruction: 0.7, length_mm: 4, plaque: calcified, eccentricity: 0.0, angle_deg: 0}
+      - {vessel: LM, at: 0.41, obstruction: 0.7, length_mm: 4, plaque: calcified, eccentricity: 0.0, angle_deg: 0}
   - name: ostial8_05
     template: right_coronary
     contrast_hu: 470
     spacing: [0.36, 0.36, 0.45]
     imaging: {noise_hu: 25, noise_correlation_mm: 0.4, blur_mm: 0.4}
     stenoses:
-      - {vessel: RCA, at: 0.06, obstruction: 0.7, length_mm: 5, plaque: noncalcified, eccentricity: 0.3, angle_deg: 120}
+      - {vessel: RCA, at: 0.12, obstruction: 0.7, length_mm: 5, plaque: noncalcified, eccentricity: 0.3, angle_deg: 120}
   - name: ostial8_06
     template: right_coronary
     contrast_hu: 360
@@ -60,4 +62,4 @@ datasets:
     spacing: [0.4, 0.4, 0.45]
     imaging: {noise_hu: 30, noise_correlation_mm: 0.4, blur_mm: 0.42}
     stenoses:
-      - {vessel: RCA, at: 0.05, obstruction: 0.5, length_mm: 6, plaque: noncalcified, eccentricity: 0.0, angle_deg: 0}
+      - {vessel: RCA, at: 0.12, obstruction: 0.5, length_mm: 6, plaque: noncalcified, eccentricity: 0.0, angle_deg: 0}

@@ -1,4 +1,7 @@
 # variety12: twelve held-out CCTA-like datasets with what real scans have and test9 lacks: calcified nodules that narrow nothing (blooming), diffuse lesions up to 10 mm, ostial and bifurcation lesions, strongly correlated noise, low and high contrast, voxels 0.35-0.45 mm in-plane and 0.40-0.50 mm between slices
+# (2026-12-17, sixth session: the ostial lesions of variety12_04 (D1) and variety12_07 (RCA) lay
+# inside the LAD's and the aorta's lumen, where the scan showed no narrowing; they now start at
+# the ostium, and the generator refuses a stenosis centred inside another lumen)
 # Never used to choose a parameter: `stenomap bench lesions --suite variety12` reports it.
 datasets:
   - name: variety12_01  # calcium nodules that narrow nothing, no stenosis
@@ -26,7 +29,7 @@ datasets:
     template: left_coronary
     spacing: [0.36, 0.36, 0.42]
     stenoses:
-      - {vessel: D1, at: 0.12, obstruction: 0.6, length_mm: 3, plaque: noncalcified}
+      - {vessel: D1, at: 0.28, obstruction: 0.6, length_mm: 3, plaque: noncalcified}
       - {vessel: LAD, segment: 6, at: 0.9, obstruction: 0.5, length_mm: 5, plaque: mixed, eccentricity: 0.5}
   - name: variety12_05  # eccentric 80 % calcified, strongly correlated noise
     template: right_coronary
@@ -48,7 +51,7 @@ datasets:
     template: right_coronary
     spacing: [0.45, 0.45, 0.50]
     stenoses:
-      - {vessel: RCA, segment: 1, at: 0.1, obstruction: 0.75, length_mm: 4, plaque: noncalcified}
+      - {vessel: RCA, segment: 1, at: 0.31, obstruction: 0.75, length_mm: 4, plaque: noncalcified}
       - {vessel: RCA, segment: 3, at: 0.6, obstruction: 0.4, length_mm: 5, plaque: noncalcified}
   - name: variety12_08  # short 2 mm 70 % lesion, 0.45 mm voxels
     template: left_coronary

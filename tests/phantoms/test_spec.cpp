@@ -66,6 +66,16 @@ TEST_CASE("a spec error names the file, line and column and what was expected", 
   CHECK_THAT(spec_error(vessel + "stenoses:\n  - {vessel: w, obstruction: 0.5}\n"), Catch::Contains("unknown vessel 'w'"));
   CHECK_THAT(spec_error(vessel + "stenoses:\n  - {vessel: v, obstruction: 0.5, at: 0.02, length_mm: 6}\n"),
              Catch::Contains("does not fit"));
+  // A branch leaving a trunk (radius 1.6 mm) at 60 degrees is inside the trunk's lumen
+  // for its first 1.6 / sin 60 = 1.85 mm of 11.9: a stenosis centred there narrows nothing.
+  const std::string fork = kGrid +
+                           "vessels:\n  - name: trunk\n    centreline: {type: straight, from: [0, 6, 6], to: [23.7, 6, 6]}\n"
+                           "    radius_mm: 1.6\n  - name: branch\n    parent: trunk\n    parent_at: 0.5\n"
+                           "    centreline: {type: straight, to: [17.85, 16.26, 6]}\n    radius_mm: 1.2\n";
+  CHECK_THAT(spec_error(fork + "stenoses:\n  - {vessel: branch, at: 0.1, obstruction: 0.6, length_mm: 2}\n"),
+             Catch::Contains("bad.yaml:14:5") && Catch::Contains("lies inside another vessel's lumen") &&
+                 Catch::Contains("leaves 1.9 mm along") && Catch::Contains("expected 'at' >= 0.160"));
+  CHECK_NOTHROW(phantoms::parse_spec(fork + "stenoses:\n  - {vessel: branch, at: 0.3, obstruction: 0.6, length_mm: 2}\n", "ok.yaml", 1));
   CHECK_THAT(spec_error(kGrid + "vessels:\n  - name: v\n    centreline: {type: straight, from: [5, 12, 0], to: [5, 40, 10]}\n"),
              Catch::Contains("bad.yaml:6:17") && Catch::Contains("leaves the volume"));
   CHECK_THAT(spec_error("name: t\ntemplate: left_coronary\nsize: [10, 10, 10]\n"), Catch::Contains("fixed by the template"));
