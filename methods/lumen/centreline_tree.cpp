@@ -411,9 +411,34 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
     std::sort(sides.begin(), sides.end(), [](const auto& x, const auto& y) { return x.score < y.score; });
     std::vector<size_t> pre_side(traced.size());
     for (size_t ci = 0; ci < traced.size(); ++ci) pre_side[ci] = find(ci);
+    // A stenosed ostium's gap holds plaque and what is left of the lumen; a gap through fat
+    // joins two vessels that only come near (the LAD's tip and the RCA's course). Along
+    // the straight bridge's points outside the mask, the brightest CT outside the mask
+    // within 1 mm of each (the vessel's own path bends away from the chord); their median.
+    auto gap_level_hu = [&](const Vec& a, const Vec& b) {
+      std::vector<float> peak;
+      const double l = norm(sub(b, a)), step = 0.5 * std::min({g.spacing[0], g.spacing[1], g.spacing[2]});
+      int64_t reach[3];
+      for (int k = 0; k < 3; ++k) reach[k] = std::max<int64_t>(1, std::llround(1.0 / g.spacing[k]));
+      for (double t = 0; l > 0 && t <= l; t += step) {
+        const auto ix = g.to_index({a[0] + (b[0] - a[0]) * t / l, a[1] + (b[1] - a[1]) * t / l, a[2] + (b[2] - a[2]) * t / l});
+        const int64_t x = std::llround(ix[0]), y = std::llround(ix[1]), z = std::llround(ix[2]);
+        if (!lumen_in.inside(x, y, z) || lumen_in(x, y, z)) continue;  // the gap only
+        float best = -std::numeric_limits<float>::infinity();
+        for (int64_t Z = z - reach[2]; Z <= z + reach[2]; ++Z)
+          for (int64_t Y = y - reach[1]; Y <= y + reach[1]; ++Y)
+            for (int64_t X = x - reach[0]; X <= x + reach[0]; ++X)
+              if (ct->inside(X, Y, Z) && !lumen_in(X, Y, Z)) best = std::max(best, (*ct)(X, Y, Z));
+        if (std::isfinite(best)) peak.push_back(best);
+      }
+      if (peak.empty()) return -std::numeric_limits<double>::infinity();
+      std::nth_element(peak.begin(), peak.begin() + peak.size() / 2, peak.end());
+      return double(peak[peak.size() / 2]);
+    };
     for (const Side& sd : sides) {
       const size_t child = pre_side[ends[sd.end].component];
       if (child_done[child]) continue;
+      if (gap_level_hu(ends[sd.end].at, sd.at) < p.side_bridge_gap_min_hu) continue;
       const size_t a = find(ends[sd.end].component), b = find(sd.component);
       if (a == b) continue;
       root[a] = b;

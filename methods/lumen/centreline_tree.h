@@ -19,8 +19,10 @@
 // at a wide structure, whose centreline's median CT is at least side_bridge_min_hu, is
 // bridged to the nearest centreline voxel of a larger tree whose lumen surface lies
 // within max_gap_mm in the end's cone, when the end also faces that tree where it is
-// nearest (within 70 degrees: not a vessel that runs alongside it); a side bridge, and
-// the merged tree keeps the larger one's root. Bridges are drawn into the mask and the trees are traced again, so the
+// nearest (within 70 degrees: not a vessel that runs alongside it) and the gap between
+// holds plaque, not fat (the median, over the bridge's points outside the mask, of the
+// brightest CT outside the mask within 1 mm of each at least side_bridge_gap_min_hu);
+// a side bridge, and the merged tree keeps the larger one's root. Bridges are drawn into the mask and the trees are traced again, so the
 // centreline runs straight through the gap.
 // Each branch is smoothed along its arc (Gaussian, smooth_mm) and resampled every
 // step_mm; tangents are central differences.
@@ -34,8 +36,11 @@ namespace stenomap {
 
 struct CentrelineParams {
   double min_branch_mm = 0, max_gap_mm = 0, smooth_mm = 0, step_mm = 0;
-  // Side bridges only for trees this bright along their centreline (HU; needs the CT).
+  // Side bridges only for trees this bright along their centreline (HU; needs the CT),
+  // through a gap whose level (the median of the brightest CT within 1 mm of each of the
+  // bridge's points) is at least side_bridge_gap_min_hu.
   double side_bridge_min_hu = std::numeric_limits<double>::infinity();
+  double side_bridge_gap_min_hu = -std::numeric_limits<double>::infinity();
 };
 
 struct CentrelinePoint {

@@ -124,6 +124,7 @@ LumenProfileParams LumenProfileParams::from(const ParamSet& s) {
                s.get_float("psf_sigma_mm"),        static_cast<int>(s.get_int("deblur_iterations"))};
   p.min_contrast_fraction = s.get_float("min_contrast_fraction");
   p.side_bridge_fraction = s.get_float("side_bridge_fraction");
+  p.side_bridge_gap_fraction = s.get_float("side_bridge_gap_fraction");
   p.map_taper = s.get_float("map_taper");
   p.junction_margin_mm = s.get_float("junction_margin_mm");
   p.mask_neighbours = s.get_bool("mask_neighbours");
@@ -148,6 +149,7 @@ ParamSchema lumen_profile_params() {
       float_param("min_branch_mm", 4, 0.5, 100, "mm", "a shorter path (plus the radius where it joins) is a spur, not a branch"),
       float_param("max_gap_mm", 10, 0, 50, "mm", "ends of the lumen mask that point at each other within this are bridged (occlusions)"),
       float_param("side_bridge_fraction", 0.75, 0, 2, "", "a tree cut off at a side branch's origin (no end of its parent points back at it) is bridged to the parent's side within max_gap_mm only when the median CT along its centreline is at least tissue + this (lumen - tissue): noise fragments in the myocardium lie just above the lumen threshold (> 1: no side bridges)"),
+      float_param("side_bridge_gap_fraction", 0.3, 0, 1, "", "a side bridge's gap must hold plaque or a residual lumen, not fat: the median, over the bridge's points, of the brightest CT within 1 mm of each is at least tissue + this (lumen - tissue) (diagnostics: stenosed or occluded ostia 0.39-0.64, fat between two vessels that come near 0.12-0.22; the 1 mm peak holds the scan's noise, so a noise-free plaque-only gap reads its plaque alone, 0.24-0.36)"),
       float_param("smooth_mm", 0.6, 0, 5, "mm", "Gaussian smoothing of the centreline along its arc"),
       float_param("step_mm", 0.25, 0.05, 2, "mm", "centreline point spacing"),
       float_param("min_contrast_fraction", 0.5, 0, 1, "", "branches whose centre-to-surroundings contrast is below this share of the scan's lumen-tissue contrast are not coronaries"),
@@ -194,6 +196,7 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
   const CoronaryMask mask = coronary_mask(ct, r.model, p.mask);
   CentrelineParams cp = p.centrelines;
   cp.side_bridge_min_hu = r.model.tissue_hu + p.side_bridge_fraction * (r.model.lumen_hu - r.model.tissue_hu);
+  cp.side_bridge_gap_min_hu = r.model.tissue_hu + p.side_bridge_gap_fraction * (r.model.lumen_hu - r.model.tissue_hu);
   r.tree = extract_centrelines(mask.lumen, mask.to_wide_mm, cp, &ct);
   keep_seeded(r.tree, p.seeds_mm);
   if (r.tree.branches.empty()) {

@@ -1,6 +1,6 @@
 // Centreline trees from lumen masks: a side branch cut off at its origin by a stenosis is
-// bridged to its parent's side (a side bridge) when it is bright, faces the parent and is
-// not a vessel that runs alongside.
+// bridged to its parent's side (a side bridge) when it is bright, faces the parent, is
+// not a vessel that runs alongside, and its gap holds plaque, not fat.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -25,6 +25,7 @@ double to_segment(const Vec& p, const Vec& a, const Vec& b) {
 struct Tube {
   Vec a, b;
   double radius, hu;
+  bool lumen = true;  // false: in the CT only (plaque), not in the mask
 };
 
 struct Scene {
@@ -32,8 +33,8 @@ struct Scene {
   Volume<float> ct;
 };
 
-// 0.4 mm voxels; a voxel is lumen when its centre lies inside a tube; the CT is the tube's
-// HU there and -100 (fat) elsewhere.
+// 0.4 mm voxels; a voxel is lumen when its centre lies inside a lumen tube; the CT is the
+// HU of the last tube it lies in (later tubes paint over earlier ones), -100 (fat) elsewhere.
 Scene scene(const std::vector<Tube>& tubes) {
   Geometry g;
   g.size = {100, 80, 40};
@@ -46,7 +47,7 @@ Scene scene(const std::vector<Tube>& tubes) {
         s.ct(x, y, z) = -100.f;
         for (const Tube& t : tubes)
           if (to_segment(p, t.a, t.b) <= t.radius) {
-            s.mask(x, y, z) = 1;
+            if (t.lumen) s.mask(x, y, z) = 1;
             s.ct(x, y, z) = static_cast<float>(t.hu);
           }
       }
@@ -59,7 +60,8 @@ CentrelineParams params() {
   p.max_gap_mm = 10;
   p.smooth_mm = 0.6;
   p.step_mm = 0.25;
-  p.side_bridge_min_hu = -100 + 0.75 * (400 + 100);  // lumen 400, tissue -100
+  p.side_bridge_min_hu = -100 + 0.75 * (400 + 100);      // lumen 400, tissue -100
+  p.side_bridge_gap_min_hu = -100 + 0.3 * (400 + 100);  // the gap holds plaque, not fat
   return p;
 }
 
@@ -75,11 +77,13 @@ const Vec kOrigin{12, 14, 8};
 const Vec kSideDir{std::cos(40 * M_PI / 180), std::sin(40 * M_PI / 180), 0};
 Vec along_side(double s) { return {kOrigin[0] + s * kSideDir[0], kOrigin[1] + s * kSideDir[1], kOrigin[2]}; }
 const Tube kParent{{1, 14, 8}, {30, 14, 8}, 1.5, 400};
+// The stenosed ostium's plaque fills the cut (in the CT, not the mask).
+const Tube kOstialPlaque{kOrigin, along_side(4.5), 1.2, 90, false};
 
 }  // namespace
 
 TEST_CASE("a side branch cut off at its origin is bridged to its parent's side and joins its tree", "[lumen][centreline]") {
-  const Scene s = scene({kParent, {along_side(4.5), along_side(24), 0.9, 400}});
+  const Scene s = scene({kOstialPlaque, kParent, {along_side(4.5), along_side(24), 0.9, 400}});
   const CentrelineTree t = extract_centrelines(s.mask, Volume<float>(), params(), &s.ct);
   CHECK(t.bridges == 1);
   REQUIRE(roots(t) == 1);
@@ -112,23 +116,31 @@ TEST_CASE("a side branch cut off at its origin is bridged to its parent's side a
   CHECK(end);
 }
 
-TEST_CASE("no side bridge for a dim fragment, without the CT, or for a vessel that runs alongside", "[lumen][centreline]") {
+TEST_CASE("no side bridge through fat, for a dim fragment, without the CT, or for a vessel that runs alongside", "[lumen][centreline]") {
+  SECTION("a gap through fat: two vessels that only come near") {
+    const Scene s = scene({kParent, {along_side(4.5), along_side(24), 0.9, 400}});
+    const CentrelineTree t = extract_centrelines(s.mask, Volume<float>(), params(), &s.ct);
+    CHECK(t.bridges == 0);
+    CHECK(roots(t) == 2);
+  }
   SECTION("a fragment just above the lumen threshold (noise in the myocardium)") {
-    const Scene s = scene({kParent, {along_side(4.5), along_side(24), 0.9, 180}});
+    const Scene s = scene({kOstialPlaque, kParent, {along_side(4.5), along_side(24), 0.9, 180}});
     const CentrelineTree t = extract_centrelines(s.mask, Volume<float>(), params(), &s.ct);
     CHECK(t.bridges == 0);
     CHECK(roots(t) == 2);
   }
   SECTION("without the CT") {
-    const Scene s = scene({kParent, {along_side(4.5), along_side(24), 0.9, 400}});
+    const Scene s = scene({kOstialPlaque, kParent, {along_side(4.5), along_side(24), 0.9, 400}});
     const CentrelineTree t = extract_centrelines(s.mask, Volume<float>(), params(), nullptr);
     CHECK(t.bridges == 0);
     CHECK(roots(t) == 2);
   }
   SECTION("a parallel vessel 5 mm beside the parent, ending beside it") {
     // Its end at x = 18 points along -x; the parent lies within the 45 degree cone from
-    // x <= 13, but where it is nearest it lies at 90 degrees.
-    const Scene s = scene({kParent, {{18, 19, 8}, {30, 19, 8}, 0.9, 400}});
+    // x <= 13, but where it is nearest it lies at 90 degrees. Soft tissue (90 HU) between
+    // the two, so that only the facing rule can refuse the bridge.
+    const Tube tissue{{2, 16.5, 8}, {20, 16.5, 8}, 2.5, 90, false};
+    const Scene s = scene({tissue, kParent, {{18, 19, 8}, {30, 19, 8}, 0.9, 400}});
     const CentrelineTree t = extract_centrelines(s.mask, Volume<float>(), params(), &s.ct);
     CHECK(t.bridges == 0);
     CHECK(roots(t) == 2);
