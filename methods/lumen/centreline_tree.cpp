@@ -282,20 +282,110 @@ std::vector<End> tree_ends(const Traced& t, size_t ci, const Geometry& g) {
   return ends;
 }
 
-// Draws the segment a-b into the mask, one voxel thick (26-connected).
-void draw_bridge(Volume<uint8_t>& mask, const Vec& a, const Vec& b) {
-  const auto& g = mask.geometry();
+// The voxels of the segment a-b, one voxel thick (26-connected), from a to b.
+std::vector<std::array<int64_t, 3>> chord_voxels(const Geometry& g, const Vec& a, const Vec& b) {
   const auto ia = g.to_index(a), ib = g.to_index(b);
   double len = 0;
   for (int k = 0; k < 3; ++k) len = std::max(len, std::abs(ib[k] - ia[k]));
   const int steps = static_cast<int>(std::ceil(len * 2)) + 1;
+  std::vector<std::array<int64_t, 3>> out;
   for (int s = 0; s <= steps; ++s) {
     const double t = double(s) / steps;
-    const int64_t x = std::llround(ia[0] + t * (ib[0] - ia[0]));
-    const int64_t y = std::llround(ia[1] + t * (ib[1] - ia[1]));
-    const int64_t z = std::llround(ia[2] + t * (ib[2] - ia[2]));
-    if (mask.inside(x, y, z)) mask(x, y, z) = 1;
+    out.push_back({std::llround(ia[0] + t * (ib[0] - ia[0])), std::llround(ia[1] + t * (ib[1] - ia[1])),
+                   std::llround(ia[2] + t * (ib[2] - ia[2]))});
   }
+  return out;
+}
+
+// The bridge from a to b (voxel indices, 26-connected): with the CT, the cheapest path
+// within a corridor of max(1.5 mm, a quarter of |ab|) around the chord, a step of length l
+// into voxel v costing l / (0.05 + f(v))^2, f the 3 x 3 x 3 mean of the CT between the
+// tissue (0) and lumen (1) levels, clamped to [0, 1]: it runs through the occluded or
+// stenosed vessel's plaque and residual lumen, which bend away from the chord, not
+// through fat. Without the CT, the chord.
+std::vector<std::array<int64_t, 3>> bridge_voxels(const Geometry& g, const Volume<float>* ct, double tissue_hu,
+                                                  double lumen_hu, const Vec& a, const Vec& b) {
+  if (!ct || !(lumen_hu > tissue_hu)) return chord_voxels(g, a, b);
+  const double chord = norm(sub(b, a)), margin = std::max(1.5, 0.25 * chord);
+  const auto ia = g.to_index(a), ib = g.to_index(b);
+  int64_t lo[3], n[3];
+  for (int k = 0; k < 3; ++k) {
+    const double r = margin / g.spacing[k] + 1;
+    lo[k] = std::max<int64_t>(0, static_cast<int64_t>(std::floor(std::min(ia[k], ib[k]) - r)));
+    const int64_t hi = std::min<int64_t>(g.size[k] - 1, static_cast<int64_t>(std::ceil(std::max(ia[k], ib[k]) + r)));
+    n[k] = hi - lo[k] + 1;
+    if (n[k] <= 0) return chord_voxels(g, a, b);
+  }
+  const size_t total = static_cast<size_t>(n[0] * n[1] * n[2]);
+  auto local = [&](int64_t x, int64_t y, int64_t z) { return static_cast<size_t>((x - lo[0]) + n[0] * ((y - lo[1]) + n[1] * (z - lo[2]))); };
+  std::vector<double> weight(total, kInf);
+  const Vec ab = sub(b, a);
+  for (int64_t z = lo[2]; z < lo[2] + n[2]; ++z)
+    for (int64_t y = lo[1]; y < lo[1] + n[1]; ++y)
+      for (int64_t x = lo[0]; x < lo[0] + n[0]; ++x) {
+        const Vec p = g.to_physical({double(x), double(y), double(z)}), ap = sub(p, a);
+        const double t = std::clamp(dot(ap, ab) / std::max(dot(ab, ab), 1e-9), 0.0, 1.0);
+        if (norm(sub(ap, {t * ab[0], t * ab[1], t * ab[2]})) > margin) continue;
+        double acc = 0;
+        int count = 0;
+        for (int dz = -1; dz <= 1; ++dz)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx)
+              if (ct->inside(x + dx, y + dy, z + dz)) acc += (*ct)(x + dx, y + dy, z + dz), ++count;
+        const double f = std::clamp((acc / std::max(count, 1) - tissue_hu) / (lumen_hu - tissue_hu), 0.0, 1.0);
+        weight[local(x, y, z)] = 1.0 / ((0.05 + f) * (0.05 + f));
+      }
+  auto clamp_index = [&](const std::array<double, 3>& i) {
+    std::array<int64_t, 3> v;
+    for (int k = 0; k < 3; ++k) v[k] = std::clamp<int64_t>(std::llround(i[k]), lo[k], lo[k] + n[k] - 1);
+    return v;
+  };
+  const auto s0 = clamp_index(ia), s1 = clamp_index(ib);
+  const size_t source = local(s0[0], s0[1], s0[2]), target = local(s1[0], s1[1], s1[2]);
+  if (!std::isfinite(weight[source]) || !std::isfinite(weight[target])) return chord_voxels(g, a, b);
+  std::vector<double> dist(total, kInf);
+  std::vector<int64_t> from(total, -1);
+  using Item = std::pair<double, size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  dist[source] = 0;
+  queue.push({0, source});
+  while (!queue.empty()) {
+    auto [d, v] = queue.top();
+    queue.pop();
+    if (d > dist[v]) continue;
+    if (v == target) break;
+    const int64_t x = lo[0] + static_cast<int64_t>(v % n[0]), y = lo[1] + static_cast<int64_t>((v / n[0]) % n[1]),
+                  z = lo[2] + static_cast<int64_t>(v / (n[0] * n[1]));
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (!dx && !dy && !dz) continue;
+          const int64_t X = x + dx, Y = y + dy, Z = z + dz;
+          if (X < lo[0] || Y < lo[1] || Z < lo[2] || X >= lo[0] + n[0] || Y >= lo[1] + n[1] || Z >= lo[2] + n[2]) continue;
+          const size_t w = local(X, Y, Z);
+          if (!std::isfinite(weight[w])) continue;
+          const double sx = dx * g.spacing[0], sy = dy * g.spacing[1], sz = dz * g.spacing[2];
+          const double nd = d + std::sqrt(sx * sx + sy * sy + sz * sz) * weight[w];
+          if (nd < dist[w]) dist[w] = nd, from[w] = static_cast<int64_t>(v), queue.push({nd, w});
+        }
+  }
+  if (!std::isfinite(dist[target])) return chord_voxels(g, a, b);
+  std::vector<std::array<int64_t, 3>> out;
+  for (int64_t v = static_cast<int64_t>(target); v >= 0; v = from[v])
+    out.push_back({lo[0] + v % n[0], lo[1] + (v / n[0]) % n[1], lo[2] + v / (n[0] * n[1])});
+  std::reverse(out.begin(), out.end());
+  return out;
+}
+
+// Draws a bridge into the mask; its voxels' centres (mm), for the branches along it.
+std::vector<Vec> draw_bridge(Volume<uint8_t>& mask, const std::vector<std::array<int64_t, 3>>& voxels) {
+  std::vector<Vec> path;
+  for (const auto& v : voxels)
+    if (mask.inside(v[0], v[1], v[2])) {
+      mask(v[0], v[1], v[2]) = 1;
+      path.push_back(mask.geometry().to_physical({double(v[0]), double(v[1]), double(v[2])}));
+    }
+  return path;
 }
 
 }  // namespace
@@ -341,15 +431,14 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
     return x;
   };
   std::vector<uint8_t> used(ends.size(), 0);
-  std::vector<std::pair<Vec, Vec>> bridges;
+  std::vector<std::vector<Vec>> bridges;  // each bridge's voxel centres
   for (const auto& c : candidates) {
     if (used[c.a] || used[c.b]) continue;
     const size_t ra = find(ends[c.a].component), rb = find(ends[c.b].component);
     if (ra == rb) continue;
     root[ra] = rb;
     used[c.a] = used[c.b] = 1;
-    draw_bridge(lumen, ends[c.a].at, ends[c.b].at);
-    bridges.push_back({ends[c.a].at, ends[c.b].at});
+    bridges.push_back(draw_bridge(lumen, bridge_voxels(g, ct, p.tissue_hu, p.lumen_hu, ends[c.a].at, ends[c.b].at)));
   }
   // Side bridges: a stenosis at a side branch's origin cuts the branch off its parent's
   // lumen, and no end of the parent points back at it. An end of a tree that is not
@@ -443,8 +532,7 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
       if (a == b) continue;
       root[a] = b;
       child_done[child] = 1;
-      draw_bridge(lumen, ends[sd.end].at, sd.at);
-      bridges.push_back({ends[sd.end].at, sd.at});
+      bridges.push_back(draw_bridge(lumen, bridge_voxels(g, ct, p.tissue_hu, p.lumen_hu, ends[sd.end].at, sd.at)));
       preferred_roots.push_back(traced[sd.component].root);
     }
   }
@@ -481,17 +569,15 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
         const int64_t z = std::clamp<int64_t>(std::llround(idx[2]), 0, g.size[2] - 1);
         cp.radius_mm = depth(x, y, z);
       }
-      for (const auto& [a, bb] : bridges) {
-        // A branch is bridged when it runs along one of the bridges.
-        for (const auto& cp : b.points) {
-          const Vec ab = sub(bb, a), ap = sub(cp.position_mm, a);
-          const double t2 = std::clamp(dot(ap, ab) / std::max(dot(ab, ab), 1e-9), 0.0, 1.0);
-          const Vec q{a[0] + t2 * ab[0], a[1] + t2 * ab[1], a[2] + t2 * ab[2]};
-          if (t2 > 0.2 && t2 < 0.8 && norm(sub(cp.position_mm, q)) < 0.5) {
-            b.bridged = true;
-            break;
-          }
-        }
+      // A branch is bridged when it runs along the middle of one of the bridges.
+      for (const auto& path : bridges) {
+        const size_t m = path.size();
+        for (size_t k = m / 5; k < m - m / 5 && !b.bridged; ++k)
+          for (const auto& cp : b.points)
+            if (norm(sub(cp.position_mm, path[k])) < 0.5) {
+              b.bridged = true;
+              break;
+            }
       }
       tree.branches.push_back(std::move(b));
     }

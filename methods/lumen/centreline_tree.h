@@ -14,7 +14,9 @@
 // Gaps: a severe stenosis or an occlusion cuts the mask in two. An end of one
 // component is bridged to an end of another when they lie within max_gap_mm and both
 // ends point at each other within 45 degrees (70 below 3 mm, where a ragged end's
-// direction is poorly defined). A stenosis at a side branch's origin cuts the branch
+// direction is poorly defined); with the CT, a bridge runs along the cheapest path through
+// the gap, each step costing its length / (0.05 + f)^2 with f the local CT between the
+// tissue and lumen levels, within max(1.5 mm, a quarter of the gap) of the chord. A stenosis at a side branch's origin cuts the branch
 // off its parent's side, where no end points back: an end of a tree that is not rooted
 // at a wide structure, whose centreline's median CT is at least side_bridge_min_hu, is
 // bridged to the nearest centreline voxel of a larger tree whose lumen surface lies
@@ -41,6 +43,9 @@ struct CentrelineParams {
   // bridge's points) is at least side_bridge_gap_min_hu.
   double side_bridge_min_hu = std::numeric_limits<double>::infinity();
   double side_bridge_gap_min_hu = -std::numeric_limits<double>::infinity();
+  // The scan's tissue and lumen levels (HU): with the CT, a bridge follows the brightest
+  // path through its gap (the plaque and what is left of the lumen), not the chord.
+  double tissue_hu = 0, lumen_hu = 0;
 };
 
 struct CentrelinePoint {

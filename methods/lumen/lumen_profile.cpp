@@ -196,6 +196,8 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
   const CoronaryMask mask = coronary_mask(ct, r.model, p.mask);
   CentrelineParams cp = p.centrelines;
   cp.side_bridge_min_hu = r.model.tissue_hu + p.side_bridge_fraction * (r.model.lumen_hu - r.model.tissue_hu);
+  cp.tissue_hu = r.model.tissue_hu;
+  cp.lumen_hu = r.model.lumen_hu;
   cp.side_bridge_gap_min_hu = r.model.tissue_hu + p.side_bridge_gap_fraction * (r.model.lumen_hu - r.model.tissue_hu);
   r.tree = extract_centrelines(mask.lumen, mask.to_wide_mm, cp, &ct);
   keep_seeded(r.tree, p.seeds_mm);

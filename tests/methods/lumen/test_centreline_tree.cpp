@@ -62,6 +62,8 @@ CentrelineParams params() {
   p.step_mm = 0.25;
   p.side_bridge_min_hu = -100 + 0.75 * (400 + 100);      // lumen 400, tissue -100
   p.side_bridge_gap_min_hu = -100 + 0.3 * (400 + 100);  // the gap holds plaque, not fat
+  p.tissue_hu = -100;
+  p.lumen_hu = 400;
   return p;
 }
 
@@ -145,4 +147,29 @@ TEST_CASE("no side bridge through fat, for a dim fragment, without the CT, or fo
     CHECK(t.bridges == 0);
     CHECK(roots(t) == 2);
   }
+}
+
+TEST_CASE("a bridge follows the occluded vessel's plaque where it bends away from the chord", "[lumen][centreline]") {
+  // A vessel along x at y = 14 occluded from x = 12 to 20, its occluded part bent 1.5 mm
+  // towards +y (plaque, 60 HU, in the CT only); the chord between the two ends runs
+  // through fat at x = 16.
+  const Tube before{{2, 14, 8}, {12, 14, 8}, 1.5, 400}, after{{20, 14, 8}, {36, 14, 8}, 1.5, 400};
+  const Tube plaque1{{12, 14, 8}, {16, 15.5, 8}, 1.0, 60, false}, plaque2{{16, 15.5, 8}, {20, 14, 8}, 1.0, 60, false};
+  const Scene s = scene({plaque1, plaque2, before, after});
+  auto nearest_y_at_16 = [](const CentrelineTree& t) {
+    double best = 1e9, y = 0;
+    for (const Branch& b : t.branches)
+      for (const auto& pt : b.points)
+        if (std::abs(pt.position_mm[0] - 16) < best) best = std::abs(pt.position_mm[0] - 16), y = pt.position_mm[1];
+    return y;
+  };
+  const CentrelineTree with_ct = extract_centrelines(s.mask, Volume<float>(), params(), &s.ct);
+  REQUIRE(with_ct.bridges == 1);
+  CHECK(roots(with_ct) == 1);
+  // Inside the plaque (y 14.5-16.5 at x = 16; the cheapest path keeps to its inner side).
+  CHECK(nearest_y_at_16(with_ct) == Approx(15.5).margin(0.9));
+  // Without the CT the bridge is the chord, through the fat.
+  const CentrelineTree chord = extract_centrelines(s.mask, Volume<float>(), params(), nullptr);
+  REQUIRE(chord.bridges == 1);
+  CHECK(nearest_y_at_16(chord) == Approx(14).margin(0.3));
 }
