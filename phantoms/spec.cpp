@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -31,8 +32,9 @@ const std::vector<std::string> kStenosisKeys{"vessel", "segment", "at", "obstruc
 
 // The arc (mm) along `t` from its start to its first point outside every other tube's
 // lumen: a coronary starts inside the aorta, a side branch on its parent's centreline.
-// A tube's lumen is the ball of its radius around its centreline samples.
-double arc_where_it_leaves_other_lumens(const Scene& s, const Tube& t) {
+// A tube's lumen is the ball of its radius around its centreline samples. The walk stops
+// beyond `up_to_mm` (the answer is then only known to exceed it).
+double arc_where_it_leaves_other_lumens(const Scene& s, const Tube& t, double up_to_mm) {
   auto inside_other = [&](const Vec3& p) {
     for (const Tube& o : s.tubes) {
       if (&o == &t || o.centreline.empty()) continue;
@@ -48,7 +50,7 @@ double arc_where_it_leaves_other_lumens(const Scene& s, const Tube& t) {
   double arc = 0;
   for (size_t k = 0; k < t.centreline.size(); ++k) {
     if (k > 0) arc += (t.centreline[k] - t.centreline[k - 1]).norm();
-    if (!inside_other(t.centreline[k])) return arc;
+    if (arc > up_to_mm || !inside_other(t.centreline[k])) return arc;
   }
   return arc;
 }
@@ -288,8 +290,9 @@ class SpecParser {
                              centre, st.vessel, length));
     // A narrowing inside the aorta's or a parent's lumen is filled by that lumen: the
     // scan shows nothing there, and its truth would mark a lesion no reader can see.
-    const double leaves = arc_where_it_leaves_other_lumens(s, *it);
+    double leaves = arc_where_it_leaves_other_lumens(s, *it, centre);
     if (centre < leaves) {
+      leaves = arc_where_it_leaves_other_lumens(s, *it, std::numeric_limits<double>::infinity());  // for the message
       double least = leaves / length;  // the least 'at', in the units it was given
       std::string of = "of the vessel";
       for (const auto& seg : it->segments)
