@@ -7,6 +7,7 @@
 #include <limits>
 #include <numeric>
 #include <queue>
+#include <stdexcept>
 
 #include "framework/volume/distance_transform.h"
 #include "methods/lumen/coronary_mask.h"
@@ -394,6 +395,8 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
                                    const CentrelineParams& p, const Volume<float>* ct) {
   CentrelineTree tree;
   const Geometry& g = lumen_in.geometry();
+  if (ct && !ct->geometry().same_grid(g))
+    throw std::invalid_argument("extract_centrelines: the CT and the lumen mask must share one grid");
   Volume<uint8_t> lumen = lumen_in.clone();
   Volume<float> depth = distance_to_background_mm(lumen);
   std::vector<Traced> traced = trace_all(lumen, depth, to_wide, p);
@@ -444,7 +447,8 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
   // lumen, and no end of the parent points back at it. An end of a tree that is not
   // rooted at a wide structure, bright along its centreline, is bridged to the nearest
   // centreline voxel of a larger tree whose lumen surface lies within max_gap_mm in the
-  // end's cone; the merged tree keeps the larger one's root.
+  // end's cone, when it faces that tree where it is nearest and the gap holds plaque,
+  // not fat; the merged tree keeps the larger one's root.
   std::vector<size_t> preferred_roots;
   {
     std::vector<size_t> set_size(traced.size(), 0);
