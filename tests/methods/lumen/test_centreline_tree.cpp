@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "methods/lumen/centreline_tree.h"
 
@@ -172,4 +173,13 @@ TEST_CASE("a bridge follows the occluded vessel's plaque where it bends away fro
   const CentrelineTree chord = extract_centrelines(s.mask, Volume<float>(), params(), nullptr);
   REQUIRE(chord.bridges == 1);
   CHECK(nearest_y_at_16(chord) == Approx(14).margin(0.3));
+}
+
+TEST_CASE("a CT on another grid than the mask is refused", "[lumen][centreline][bad-input]") {
+  const Scene s = scene({kParent});
+  Geometry other = s.ct.geometry();
+  other.spacing[0] = 0.5;
+  const Volume<float> ct(other);
+  CHECK_THROWS_AS(extract_centrelines(s.mask, Volume<float>(), params(), &ct), std::invalid_argument);
+  CHECK_NOTHROW(extract_centrelines(s.mask, Volume<float>(), params(), &s.ct));
 }
