@@ -49,10 +49,12 @@ struct Component {
   }
 };
 
-// Dijkstra from `source`; cost of a step of length l into voxel w is l * weight[w].
-void dijkstra(const Component& c, int32_t source, const std::vector<double>& weight, std::vector<double>& dist,
-              std::vector<int32_t>* parent) {
-  const size_t n = c.voxels.size();
+// Dijkstra from `source` over a graph of `n` nodes whose `neighbours(v, f)` calls f(w, l)
+// for each step of length l (mm) from v to w; the cost of that step is l * weight[w].
+// With a `target`, it stops once the target's distance is final.
+template <class Graph>
+void dijkstra(const Graph& c, size_t n, int32_t source, const std::vector<double>& weight, std::vector<double>& dist,
+              std::vector<int32_t>* parent, int32_t target = -1) {
   dist.assign(n, kInf);
   if (parent) parent->assign(n, -1);
   using Item = std::pair<double, int32_t>;
@@ -63,6 +65,7 @@ void dijkstra(const Component& c, int32_t source, const std::vector<double>& wei
     auto [d, v] = queue.top();
     queue.pop();
     if (d > dist[v]) continue;
+    if (v == target) break;
     c.neighbours(v, [&](int32_t w, double l) {
       const double nd = d + l * weight[w];
       if (nd < dist[w]) {
@@ -86,8 +89,8 @@ std::vector<RawBranch> teasar(const Component& c, const std::vector<double>& dep
   std::vector<double> ones(n, 1.0), centred(n), geodesic, cost;
   for (size_t v = 0; v < n; ++v) centred[v] = 1.0 / std::max(depth[v] * depth[v], 1e-3);
   std::vector<int32_t> parent;
-  dijkstra(c, root, ones, geodesic, nullptr);
-  dijkstra(c, root, centred, cost, &parent);
+  dijkstra(c, n, root, ones, geodesic, nullptr);
+  dijkstra(c, n, root, centred, cost, &parent);
 
   std::vector<uint8_t> covered(n, 0);
   std::vector<int32_t> on_branch(n, -1), on_point(n, -1);
@@ -233,7 +236,7 @@ std::vector<Traced> trace_all(const Volume<uint8_t>& lumen, const Volume<float>&
     if (root < 0) {
       std::vector<double> ones(c.voxels.size(), 1.0), g;
       const int32_t deepest = static_cast<int32_t>(std::max_element(depth.begin(), depth.end()) - depth.begin());
-      dijkstra(c, deepest, ones, g, nullptr);
+      dijkstra(c, c.voxels.size(), deepest, ones, g, nullptr);
       root = static_cast<int32_t>(std::max_element(g.begin(), g.end(),
                                                    [](double a, double b) {
                                                      return (std::isfinite(a) ? a : -1) < (std::isfinite(b) ? b : -1);
@@ -298,6 +301,34 @@ std::vector<std::array<int64_t, 3>> chord_voxels(const Geometry& g, const Vec& a
   return out;
 }
 
+// A box of voxels for the bridges' Dijkstra; those outside the corridor have infinite
+// weight and are never entered.
+struct Corridor {
+  const Geometry* grid;
+  int64_t lo[3], n[3];
+  const std::vector<double>* weight;
+  size_t size() const { return static_cast<size_t>(n[0] * n[1] * n[2]); }
+  int32_t at(int64_t x, int64_t y, int64_t z) const {
+    return static_cast<int32_t>((x - lo[0]) + n[0] * ((y - lo[1]) + n[1] * (z - lo[2])));
+  }
+  std::array<int64_t, 3> xyz(int32_t v) const { return {lo[0] + v % n[0], lo[1] + (v / n[0]) % n[1], lo[2] + v / (n[0] * n[1])}; }
+  template <class F>
+  void neighbours(int32_t v, F&& f) const {
+    const auto [x, y, z] = xyz(v);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (!dx && !dy && !dz) continue;
+          const int64_t X = x + dx, Y = y + dy, Z = z + dz;
+          if (X < lo[0] || Y < lo[1] || Z < lo[2] || X >= lo[0] + n[0] || Y >= lo[1] + n[1] || Z >= lo[2] + n[2]) continue;
+          const int32_t w = at(X, Y, Z);
+          if (!std::isfinite((*weight)[w])) continue;
+          const double sx = dx * grid->spacing[0], sy = dy * grid->spacing[1], sz = dz * grid->spacing[2];
+          f(w, std::sqrt(sx * sx + sy * sy + sz * sz));
+        }
+  }
+};
+
 // The bridge from a to b (voxel indices, 26-connected): with the CT, the cheapest path
 // within a corridor of max(1.5 mm, a quarter of |ab|) around the chord, a step of length l
 // into voxel v costing l / (0.05 + f(v))^2, f the 3 x 3 x 3 mean of the CT between the
@@ -317,9 +348,9 @@ std::vector<std::array<int64_t, 3>> bridge_voxels(const Geometry& g, const Volum
     n[k] = hi - lo[k] + 1;
     if (n[k] <= 0) return chord_voxels(g, a, b);
   }
-  const size_t total = static_cast<size_t>(n[0] * n[1] * n[2]);
-  auto local = [&](int64_t x, int64_t y, int64_t z) { return static_cast<size_t>((x - lo[0]) + n[0] * ((y - lo[1]) + n[1] * (z - lo[2]))); };
-  std::vector<double> weight(total, kInf);
+  std::vector<double> weight;
+  const Corridor box{&g, {lo[0], lo[1], lo[2]}, {n[0], n[1], n[2]}, &weight};
+  weight.assign(box.size(), kInf);
   const Vec ab = sub(b, a);
   for (int64_t z = lo[2]; z < lo[2] + n[2]; ++z)
     for (int64_t y = lo[1]; y < lo[1] + n[1]; ++y)
@@ -334,46 +365,21 @@ std::vector<std::array<int64_t, 3>> bridge_voxels(const Geometry& g, const Volum
             for (int dx = -1; dx <= 1; ++dx)
               if (ct->inside(x + dx, y + dy, z + dz)) acc += (*ct)(x + dx, y + dy, z + dz), ++count;
         const double f = std::clamp((acc / std::max(count, 1) - tissue_hu) / (lumen_hu - tissue_hu), 0.0, 1.0);
-        weight[local(x, y, z)] = 1.0 / ((0.05 + f) * (0.05 + f));
+        weight[box.at(x, y, z)] = 1.0 / ((0.05 + f) * (0.05 + f));
       }
-  auto clamp_index = [&](const std::array<double, 3>& i) {
-    std::array<int64_t, 3> v;
+  auto node = [&](const std::array<double, 3>& i) {
+    int64_t v[3];
     for (int k = 0; k < 3; ++k) v[k] = std::clamp<int64_t>(std::llround(i[k]), lo[k], lo[k] + n[k] - 1);
-    return v;
+    return box.at(v[0], v[1], v[2]);
   };
-  const auto s0 = clamp_index(ia), s1 = clamp_index(ib);
-  const size_t source = local(s0[0], s0[1], s0[2]), target = local(s1[0], s1[1], s1[2]);
+  const int32_t source = node(ia), target = node(ib);
   if (!std::isfinite(weight[source]) || !std::isfinite(weight[target])) return chord_voxels(g, a, b);
-  std::vector<double> dist(total, kInf);
-  std::vector<int64_t> from(total, -1);
-  using Item = std::pair<double, size_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  dist[source] = 0;
-  queue.push({0, source});
-  while (!queue.empty()) {
-    auto [d, v] = queue.top();
-    queue.pop();
-    if (d > dist[v]) continue;
-    if (v == target) break;
-    const int64_t x = lo[0] + static_cast<int64_t>(v % n[0]), y = lo[1] + static_cast<int64_t>((v / n[0]) % n[1]),
-                  z = lo[2] + static_cast<int64_t>(v / (n[0] * n[1]));
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          if (!dx && !dy && !dz) continue;
-          const int64_t X = x + dx, Y = y + dy, Z = z + dz;
-          if (X < lo[0] || Y < lo[1] || Z < lo[2] || X >= lo[0] + n[0] || Y >= lo[1] + n[1] || Z >= lo[2] + n[2]) continue;
-          const size_t w = local(X, Y, Z);
-          if (!std::isfinite(weight[w])) continue;
-          const double sx = dx * g.spacing[0], sy = dy * g.spacing[1], sz = dz * g.spacing[2];
-          const double nd = d + std::sqrt(sx * sx + sy * sy + sz * sz) * weight[w];
-          if (nd < dist[w]) dist[w] = nd, from[w] = static_cast<int64_t>(v), queue.push({nd, w});
-        }
-  }
+  std::vector<double> dist;
+  std::vector<int32_t> from;
+  dijkstra(box, box.size(), source, weight, dist, &from, target);
   if (!std::isfinite(dist[target])) return chord_voxels(g, a, b);
   std::vector<std::array<int64_t, 3>> out;
-  for (int64_t v = static_cast<int64_t>(target); v >= 0; v = from[v])
-    out.push_back({lo[0] + v % n[0], lo[1] + (v / n[0]) % n[1], lo[2] + v / (n[0] * n[1])});
+  for (int32_t v = target; v >= 0; v = from[v]) out.push_back(box.xyz(v));
   std::reverse(out.begin(), out.end());
   return out;
 }
@@ -459,15 +465,15 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
     }
     // Noise in the myocardium of a low-contrast scan leaves fragments just above the
     // lumen threshold; a vessel cut off at its origin is bright along its centre.
-    auto bright_enough = [&](const Traced& t) {
-      if (!ct) return false;
+    std::vector<uint8_t> bright(traced.size(), 0);
+    for (size_t ci = 0; ct && ci < traced.size(); ++ci) {
       std::vector<float> hu;
-      for (const RawBranch& rb : t.branches)
-        for (int32_t v : rb.path) hu.push_back((*ct)[t.voxels[v]]);
-      if (hu.empty()) return false;
+      for (const RawBranch& rb : traced[ci].branches)
+        for (int32_t v : rb.path) hu.push_back((*ct)[traced[ci].voxels[v]]);
+      if (hu.empty()) continue;
       std::nth_element(hu.begin(), hu.begin() + hu.size() / 2, hu.end());
-      return hu[hu.size() / 2] >= p.side_bridge_min_hu;
-    };
+      bright[ci] = hu[hu.size() / 2] >= p.side_bridge_min_hu;
+    }
     struct Side {
       double score;
       size_t end, component;
@@ -476,7 +482,7 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
     std::vector<Side> sides;
     for (size_t i = 0; i < ends.size(); ++i) {
       const size_t si = find(ends[i].component);
-      if (used[i] || set_anchored[si] || !bright_enough(traced[ends[i].component])) continue;
+      if (used[i] || set_anchored[si] || !bright[ends[i].component]) continue;
       Side best{kInf, i, 0, {}};
       for (size_t cj = 0; cj < traced.size(); ++cj) {
         if (find(cj) == si || set_size[find(cj)] <= set_size[si]) continue;
