@@ -34,17 +34,20 @@ std::vector<double> local_linear(const std::vector<double>& d, const std::vector
                                  const std::vector<uint8_t>& use, double half, const std::vector<double>& prev) {
   std::vector<double> out(prev);
   for (size_t k = 0; k < d.size(); ++k) {
-    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, lo = half, hi = -half;
     for (size_t j = 0; j < d.size(); ++j) {
       if (!use[j]) continue;
       const double x = arc[j] - arc[k];
       if (std::abs(x) > half) continue;
       n += 1, sx += x, sy += d[j], sxx += x * x, sxy += x * d[j];
+      lo = std::min(lo, x), hi = std::max(hi, x);
     }
     if (n < 4) continue;
     const double det = n * sxx - sx * sx;
-    // Intercept at x = 0; a flat mean when the points sit on one side only.
-    out[k] = det > 1e-9 * n * n ? (sxx * sy - sx * sxy) / det : sy / n;
+    // The fit at x = 0, not extrapolated beyond its points: a point with healthy points
+    // on one side only (a lesion at a branch's end) takes the fit's value at the nearest.
+    const double at = std::clamp(0.0, lo, hi);
+    out[k] = det > 1e-9 * n * n ? (sxx * sy - sx * sxy + at * (n * sxy - sx * sy)) / det : sy / n;
     if (!(out[k] > 0)) out[k] = prev[k];
   }
   return out;

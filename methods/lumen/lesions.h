@@ -4,7 +4,9 @@
 // Reference (healthy) diameter, robust to the lesions it must find and to tapering:
 //   d_ref^0 = 75th percentile of d over +-reference_window_mm; then, three times, the points
 //   with d >= (1 - healthy_drop) d_ref are "healthy" and d_ref(s) is the local linear
-//   least-squares fit of d against arc over the healthy points of the window.
+//   least-squares fit of d against arc over the healthy points of the window, not
+//   extrapolated beyond them (a point with healthy points on one side only, as in a
+//   lesion at a branch's end, takes the fit's value at the nearest one).
 // Area: the ray integral of each cross-section, with the along-arc blur undone
 // (arc_deconvolution.h); d = 2 sqrt(A / pi).
 // Degree per point: the % diameter stenosis g = 1 - d / d_ref (clamped to [0, 1],

@@ -1,0 +1,91 @@
+// The reference diameter and the lesions of one branch's profile (methods/lumen/lesions.h),
+// on synthetic diameter profiles: no CT, only the cross-sections' areas.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <functional>
+
+#include "methods/lumen/lesions.h"
+
+using namespace stenomap;
+
+namespace {
+
+// A straight branch along x, a point every `step` mm, its sections' areas from d(arc).
+struct Profile {
+  Branch branch;
+  std::vector<CrossSection> sections;
+};
+
+Profile straight_branch(double length_mm, double step, const std::function<double(double)>& diameter) {
+  Profile p;
+  for (double s = 0; s <= length_mm + 1e-9; s += step) {
+    CentrelinePoint cp;
+    cp.position_mm = {s, 0, 0};
+    cp.tangent = {1, 0, 0};
+    cp.arc_mm = s;
+    cp.radius_mm = 0.5 * diameter(s);
+    p.branch.points.push_back(cp);
+    CrossSection cs;
+    cs.area_mm2 = M_PI * 0.25 * diameter(s) * diameter(s);
+    p.sections.push_back(cs);
+  }
+  return p;
+}
+
+LesionParams params() {
+  LesionParams p;
+  p.reference_window_mm = 8, p.healthy_drop = 0.12, p.degree_smooth_mm = 0.3;
+  p.run_threshold = 0.25, p.merge_gap_mm = 1, p.min_degree = 0.3, p.end_margin_mm = 1;
+  p.significant_degree = 0.45, p.max_masked_share = 0.5;
+  return p;
+}
+
+// A cosine narrowing of `depth` (fraction of the diameter) over [from, to] mm.
+double narrowing(double s, double from, double to, double depth) {
+  if (s < from || s > to) return 0;
+  return depth * 0.5 * (1 - std::cos(2 * M_PI * (s - from) / (to - from)));
+}
+
+}  // namespace
+
+TEST_CASE("a tapering branch's reference follows its taper, and its mid-branch lesion reads its degree", "[lumen]") {
+  // 4 mm tapering to 3 mm over 40 mm; a 60 % narrowing centred at 20 mm.
+  const auto d = [](double s) { return (4.0 - s / 40.0) * (1 - narrowing(s, 17, 23, 0.6)); };
+  Profile pr = straight_branch(40, 0.25, d);
+  const BranchProfile bp = branch_profile(pr.branch, pr.sections, 0, {}, params(), 0);
+  for (size_t k = 0; k < bp.reference_mm.size(); ++k) {
+    const double s = pr.branch.points[k].arc_mm;
+    if (s < 1 || s > 39) continue;
+    INFO("arc " << s);
+    // Within 1.5 %: a lesion's flanks narrower by under healthy_drop fit the reference.
+    CHECK(bp.reference_mm[k] == Approx(4.0 - s / 40.0).margin(0.06));
+  }
+  const auto lesions = find_lesions(pr.branch, bp, params());
+  REQUIRE(lesions.size() == 1);
+  CHECK(lesions[0].centre_arc_mm == Approx(20).margin(0.3));
+  CHECK(lesions[0].degree == Approx(0.6).margin(0.03));
+  CHECK(lesions[0].significant);
+}
+
+TEST_CASE("a lesion at a branch's start: the reference is not extrapolated beyond the healthy points", "[lumen]") {
+  // A 4 mm vessel whose first 4 mm hold a 70 % narrowing (an ostial lesion, its centre at
+  // 2 mm). A local linear fit over the healthy points of [0, 8] mm, extrapolated to the
+  // start along the lesion's distal flank, read 2-3 mm there; held at the nearest healthy
+  // point's fit it stays within 4 % of the vessel's 4 mm (the flank narrower by under
+  // healthy_drop fits the reference and pulls it down a little).
+  const auto d = [](double s) { return 4.0 * (1 - narrowing(s, -2, 6, 0.7)); };
+  Profile pr = straight_branch(30, 0.25, d);
+  const BranchProfile bp = branch_profile(pr.branch, pr.sections, 0, {}, params(), 0);
+  for (size_t k = 0; k < bp.reference_mm.size(); ++k) {
+    if (!bp.measurable[k]) continue;  // the end margins
+    INFO("arc " << pr.branch.points[k].arc_mm);
+    CHECK(bp.reference_mm[k] == Approx(4.0).margin(0.16));
+  }
+  const auto lesions = find_lesions(pr.branch, bp, params());
+  REQUIRE(lesions.size() == 1);
+  CHECK(lesions[0].reference_diameter_mm == Approx(4.0).margin(0.16));
+  // Its deepest point (2 mm) lies beyond the 1 mm end margin, so the degree is read there.
+  CHECK(lesions[0].degree == Approx(0.7).margin(0.03));
+  CHECK(lesions[0].significant);
+}
