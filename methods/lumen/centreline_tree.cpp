@@ -224,7 +224,7 @@ std::vector<Traced> trace_all(const Volume<uint8_t>& lumen, const Volume<float>&
     // Root: nearest to a wide structure (within 3 mm), else an end of the longest path.
     int32_t root = -1;
     if (!to_wide.empty()) {
-      double best = 3.0;
+      double best = kAnchorReachMm;
       for (size_t v = 0; v < c.voxels.size(); ++v)
         if (to_wide[c.voxels[v]] < best) best = to_wide[c.voxels[v]], root = static_cast<int32_t>(v);
     }

@@ -64,6 +64,9 @@ struct Branch {
   double length_mm() const { return points.empty() ? 0.0 : points.back().arc_mm; }
 };
 
+// A tree is rooted at (anchored to) a wide structure within this distance of its lumen.
+inline constexpr double kAnchorReachMm = 3.0;
+
 struct CentrelineTree {
   std::vector<Branch> branches;
   int bridges = 0;

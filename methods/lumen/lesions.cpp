@@ -183,7 +183,7 @@ std::vector<Lesion> find_lesions(const Branch& b, const BranchProfile& pr, const
     k = e;
   }
   for (const auto& [s, e] : runs) {
-    bool vessel_after = false;
+    bool vessel_after = pr.ends_at_wide;
     for (size_t k = e + 1; k < n && !vessel_after; ++k)
       vessel_after = pr.measurable[k] && pr.degree[k] < p.run_threshold;
     if (!vessel_after) continue;

@@ -42,6 +42,10 @@ struct BranchProfile {
   std::vector<double> diameter_mm;           // d = 2 sqrt(A / pi)
   std::vector<double> reference_mm, degree, area_degree;
   std::vector<uint8_t> measurable;  // 0 at the branch ends and inside a parent's lumen
+  // The branch's last point lies at a wide structure (the aorta): the tree was rooted at
+  // another wide structure (a chamber) and reaches its ostium from the wrong side, so a
+  // run at its end is an ostial lesion, not the vessel's distal end.
+  bool ends_at_wide = false;
 };
 
 struct Lesion {
@@ -77,7 +81,8 @@ void trim_tissue_ends(const Branch& b, BranchProfile& profile, double min_contra
 
 // A run with no healthy measured point after it is where the vessel ends (its distal
 // taper or cap), not a lesion: a stenosis has vessel beyond it. A run at the start is kept
-// (ostial lesions).
+// (ostial lesions), and so is one at the end of a branch that ends at a wide structure
+// (BranchProfile::ends_at_wide).
 std::vector<Lesion> find_lesions(const Branch& b, const BranchProfile& profile, const LesionParams& p);
 
 }  // namespace stenomap

@@ -258,6 +258,19 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
     r.profiles[b] = branch_profile(r.tree.branches[b], std::move(sections[b]), p.mask_neighbours ? 0.0 : excluded[b],
                                    junction[b], p.lesions, r.psf_sigma_mm);
   });
+  // A branch whose last point lies where a tree would be anchored (within kAnchorReachMm
+  // of a wide structure) ends at an ostium.
+  if (!mask.to_wide_mm.empty()) {
+    const Geometry& g = mask.to_wide_mm.geometry();
+    for (size_t b = 0; b < nb; ++b) {
+      const Branch& br = r.tree.branches[b];
+      if (br.points.empty()) continue;
+      const auto at = g.to_index(br.points.back().position_mm);
+      std::array<int64_t, 3> v{};
+      for (int a = 0; a < 3; ++a) v[a] = std::clamp<int64_t>(std::llround(at[a]), 0, g.size[a] - 1);
+      r.profiles[b].ends_at_wide = mask.to_wide_mm(v[0], v[1], v[2]) < kAnchorReachMm;
+    }
+  }
   drop_low_contrast(r, p.min_contrast_fraction);
   for (size_t b = 0; b < r.tree.branches.size(); ++b)
     trim_tissue_ends(r.tree.branches[b], r.profiles[b], p.min_contrast_fraction * (r.model.lumen_hu - r.model.tissue_hu));

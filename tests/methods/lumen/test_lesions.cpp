@@ -89,3 +89,18 @@ TEST_CASE("a lesion at a branch's start: the reference is not extrapolated beyon
   CHECK(lesions[0].degree == Approx(0.7).margin(0.03));
   CHECK(lesions[0].significant);
 }
+
+TEST_CASE("a run at a branch's end is its distal end, unless the branch ends at a wide structure (an ostium)",
+          "[lumen]") {
+  // A 3.6 mm vessel narrowed by 60 % over its last 5 mm and measured up to 2 mm before its
+  // end (the end margin): no healthy point after the run.
+  const auto d = [](double s) { return 3.6 * (1 - narrowing(s, 23, 31, 0.6)); };
+  Profile pr = straight_branch(29, 0.25, d);
+  BranchProfile bp = branch_profile(pr.branch, pr.sections, 0, {}, params(), 0);
+  CHECK(find_lesions(pr.branch, bp, params()).empty());  // a distal taper or cap
+  bp.ends_at_wide = true;  // the tree was rooted elsewhere and reaches the aorta here
+  const auto lesions = find_lesions(pr.branch, bp, params());
+  REQUIRE(lesions.size() == 1);
+  CHECK(lesions[0].centre_arc_mm > 26);
+  CHECK(lesions[0].degree > 0.45);
+}
