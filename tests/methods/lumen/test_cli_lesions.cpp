@@ -85,3 +85,32 @@ TEST_CASE("stenomap lesions: NaN is one error line and no output; not-HU data wa
   CHECK(doc["lesions"].empty());
   CHECK(!doc["notes"].empty());
 }
+
+TEST_CASE("stenomap bench lesions --seed: each dataset once per seed, the scores per seed and pooled", "[lumen][cli]") {
+  TempDir dir;
+  const std::string base = "bench lesions --suite three_stenoses";
+  const auto two = run_cli(base + " --seed 1 2 --json " + (dir / "two.json"));
+  INFO(two.output);
+  REQUIRE(two.exit_code == 0);
+  CHECK(two.output.find("seed 1: sensitivity") != std::string::npos);
+  CHECK(two.output.find("seed 2: sensitivity") != std::string::npos);
+  const auto one = run_cli(base + " --json " + (dir / "one.json"));
+  REQUIRE(one.exit_code == 0);
+  const auto j2 = nlohmann::json::parse(read_file(dir / "two.json"));
+  const auto j1 = nlohmann::json::parse(read_file(dir / "one.json"));
+  REQUIRE(j2["datasets"].size() == 2 * j1["datasets"].size());
+  REQUIRE(j2["seeds"].size() == 2);
+  CHECK(j2["datasets"][0]["dataset"].get<std::string>().ends_with("#1"));
+  CHECK(j2["datasets"].back()["seed"].get<int>() == 2);
+  // Pooled = the sum over the seeds; seed 1 of the two-seed run is the default run.
+  int tp = 0, fn = 0, fp = 0;
+  for (const auto& s : j2["seeds"]) tp += s["tp"].get<int>(), fn += s["fn"].get<int>(), fp += s["fp"].get<int>();
+  CHECK(tp == j2["pooled"]["tp"].get<int>());
+  CHECK(fn == j2["pooled"]["fn"].get<int>());
+  CHECK(fp == j2["pooled"]["fp"].get<int>());
+  CHECK(j2["seeds"][0]["tp"] == j1["pooled"]["tp"]);
+  CHECK(j2["seeds"][0]["fp"] == j1["pooled"]["fp"]);
+  CHECK(j2["seeds"][0]["degree_error_points"].get<double>() == Approx(j1["pooled"]["degree_error_points"].get<double>()));
+  // The provenance records the seeds.
+  CHECK(j2["provenance"].dump().find("\"seeds\":[1,2]") != std::string::npos);
+}
