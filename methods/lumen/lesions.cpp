@@ -131,6 +131,9 @@ namespace {
 // Diffuse lesions reach 10 mm (issue 13's phantoms): a root's low-contrast start at most
 // this long may be an ostial stenosis's narrow lumen, not tissue.
 constexpr double kLongestLesionMm = 10.0;
+// A path from tissue into a vessel crosses its wall: sections within this of the
+// crossing cut the wall obliquely.
+constexpr double kWallCrossingMm = 2.0;
 
 }  // namespace
 
@@ -149,12 +152,26 @@ void trim_tissue_ends(const Branch& b, BranchProfile& pr, double min_contrast_hu
       break;
     }
   for (size_t k = last == n ? 0 : last + 1; k < n; ++k) drop(k);
-  if (b.parent >= 0 || last == n) return;  // a side branch starts in its parent's lumen
-  size_t first = 0;
-  while (first < n && local[first] < min_contrast_hu) ++first;
-  // A narrow start no longer than the longest lesion is an ostial stenosis, not tissue.
-  if (first == 0 || b.points[first].arc_mm - b.points[0].arc_mm <= kLongestLesionMm) return;
-  for (size_t k = 0; k < first; ++k) drop(k);
+  // Before it, a run without vessel contrast longer than the longest lesion is tissue
+  // that the branch passes through (a root traced in from a low-contrast scan's
+  // myocardium, bridged to the vessel), not a stenosis: a side branch's start inside its
+  // parent's lumen and an ostial stenosis's narrow start are shorter. Neither it nor the
+  // kWallCrossingMm beside it, where the path crosses the vessel's wall obliquely, is
+  // measured.
+  for (size_t k = 0; last < n && k < last;) {
+    if (local[k] >= min_contrast_hu) {
+      ++k;
+      continue;
+    }
+    size_t e = k;
+    while (e + 1 < last && local[e + 1] < min_contrast_hu) ++e;
+    if (arc[e] - arc[k] > kLongestLesionMm) {
+      const double lo = k > 0 ? arc[k] - kWallCrossingMm : arc[k], hi = arc[e] + kWallCrossingMm;
+      for (size_t j = 0; j < n; ++j)
+        if (arc[j] >= lo && arc[j] <= hi) drop(j);
+    }
+    k = e + 1;
+  }
 }
 
 std::vector<Lesion> find_lesions(const Branch& b, const BranchProfile& pr, const LesionParams& p) {

@@ -76,7 +76,8 @@ double psf_sigma_from_sections(const std::vector<std::vector<CrossSection>>& sec
 // first one when that lies more than 10 mm in (a root traced in from soft tissue such as
 // a myocardium near the lumen threshold, bridged to the vessel; a shorter narrow start
 // may be an ostial stenosis); a side branch starts in its parent's lumen (one whose
-// parent was dropped as low contrast is a root).
+// parent was dropped as low contrast is a root). Between, a run without that contrast
+// longer than 10 mm is tissue the branch passes through, and is not measured either.
 void trim_tissue_ends(const Branch& b, BranchProfile& profile, double min_contrast_hu);
 
 // A run with no healthy measured point after it is where the vessel ends (its distal

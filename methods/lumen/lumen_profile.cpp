@@ -75,21 +75,45 @@ void paint_lesion(Volume<float>& map, const Branch& b, const BranchProfile& pr, 
   }
 }
 
+// A branch that runs this far with vessel contrast holds a vessel, whatever its median.
+constexpr double kVesselRunMm = 10.0;
+
 // A coronary is a bright tube in darker tissue: branches whose median contrast between
 // the centre and the surrounding ring is below `fraction` of the scan's lumen-tissue
-// contrast (soft tissue just above the threshold, the rims of chambers) are dropped;
-// their children become roots.
+// contrast (soft tissue just above the threshold, the rims of chambers) are dropped,
+// unless they run kVesselRunMm with that contrast (median over +-1 mm, as in
+// trim_tissue_ends): in a low-contrast scan a root can lie in the myocardium's noise
+// and its branch run tens of mm through it before it reaches the vessel, whose tissue
+// start trim_tissue_ends then cuts. The dropped branches' children become roots.
 void drop_low_contrast(LumenProfileResult& r, double fraction) {
   const double needed = fraction * (r.model.lumen_hu - r.model.tissue_hu);
   const size_t n = r.tree.branches.size();
   std::vector<int> new_id(n, -1);
   std::vector<Branch> kept;
   std::vector<BranchProfile> kept_profiles;
+  auto has_vessel_run = [&](size_t b) {
+    const Branch& br = r.tree.branches[b];
+    const auto& sec = r.profiles[b].sections;
+    const size_t m = std::min(br.points.size(), sec.size());
+    std::vector<double> contrast(m), arc(m);
+    for (size_t k = 0; k < m; ++k) contrast[k] = sec[k].centre_hu - sec[k].background_hu, arc[k] = br.points[k].arc_mm;
+    const std::vector<double> local = running_quantile(contrast, arc, 1.0, 0.5);
+    double from = -1;
+    for (size_t k = 0; k < m; ++k) {
+      if (local[k] < needed) {
+        from = -1;
+        continue;
+      }
+      if (from < 0) from = arc[k];
+      if (arc[k] - from >= kVesselRunMm) return true;
+    }
+    return false;
+  };
   for (size_t b = 0; b < n; ++b) {
     std::vector<double> c;
     for (const auto& cs : r.profiles[b].sections) c.push_back(cs.centre_hu - cs.background_hu);
     std::nth_element(c.begin(), c.begin() + c.size() / 2, c.end());
-    if (c.empty() || c[c.size() / 2] < needed) continue;
+    if (c.empty() || (c[c.size() / 2] < needed && !has_vessel_run(b))) continue;
     new_id[b] = static_cast<int>(kept.size());
     kept.push_back(std::move(r.tree.branches[b]));
     kept_profiles.push_back(std::move(r.profiles[b]));

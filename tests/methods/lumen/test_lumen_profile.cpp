@@ -261,10 +261,11 @@ TEST_CASE("a narrowing with no vessel after it is the vessel's end; a tail throu
   CHECK(pr.measurable[100]);
   CHECK(find_lesions(b, pr, p).empty());
   // A root traced in through a myocardium (centre 110 HU over -90: a contrast of 200, under
-  // 250) for its first 14 mm, bridged to the vessel: that start is not measured, and its
-  // "narrowing" is no lesion. A low-contrast start no longer than the longest lesion
-  // (10 mm) may be an ostial stenosis and is kept; so is a side branch's start, which lies
-  // in its parent.
+  // 250) for its first 14 mm, bridged to the vessel: that start, and the 2 mm where the
+  // path crosses the vessel's wall, are not measured, and its "narrowing" is no lesion. A
+  // low-contrast start no longer than the longest lesion (10 mm) may be an ostial stenosis
+  // and is kept; so is a side branch's start in its parent's lumen (a few mm), but not 14
+  // mm of tissue before a side branch.
   auto myocardium_start = [&](double to_mm) {
     BranchProfile q = profile(0, to_mm - 0.5);
     for (size_t k = 0; k < n; ++k)
@@ -275,18 +276,37 @@ TEST_CASE("a narrowing with no vessel after it is the vessel's end; a tail throu
   CHECK(find_lesions(b, pr, p).size() == 1);
   trim_tissue_ends(b, pr, 250);
   for (size_t k = 0; k < n; ++k)
-    if (b.points[k].arc_mm < 13) CHECK_FALSE(pr.measurable[k]);
-  CHECK(pr.measurable[70]);
+    if (b.points[k].arc_mm < 15.5) CHECK_FALSE(pr.measurable[k]);
+  CHECK(pr.measurable[70]);  // 17.5 mm
   CHECK(find_lesions(b, pr, p).empty());
   pr = myocardium_start(6);
   trim_tissue_ends(b, pr, 250);
   CHECK(pr.measurable[0]);
   CHECK(find_lesions(b, pr, p).size() == 1);
   b.parent = 0;
-  pr = myocardium_start(14);
+  pr = myocardium_start(3);
   trim_tissue_ends(b, pr, 250);
   CHECK(pr.measurable[0]);
   CHECK(find_lesions(b, pr, p).size() == 1);
+  pr = myocardium_start(14);
+  trim_tissue_ends(b, pr, 250);
+  CHECK_FALSE(pr.measurable[0]);
+  CHECK(find_lesions(b, pr, p).empty());
+  // 20 mm of tissue inside a branch (a path that leaves the vessel and comes back, as
+  // through a low-contrast scan's myocardium): it and 2 mm on either side are not
+  // measured; the vessel before and after is.
+  b.parent = -1;
+  pr = profile(30, 30.5);
+  for (size_t k = 0; k < n; ++k)
+    if (b.points[k].arc_mm >= 15 && b.points[k].arc_mm <= 35) pr.sections[k].centre_hu = 110, pr.sections[k].background_hu = -90;
+  trim_tissue_ends(b, pr, 250);
+  for (size_t k = 0; k < n; ++k) {
+    const double s = b.points[k].arc_mm;
+    INFO("arc " << s);
+    if (s >= 14 && s <= 36) CHECK_FALSE(pr.measurable[k]);
+    if (s < 12 || s > 38) CHECK(pr.measurable[k]);
+  }
+  CHECK(find_lesions(b, pr, p).empty());
 }
 
 TEST_CASE("with the GL backend the mask's smoothing runs on the GPU and the lesions are the same", "[lumen][gl]") {
@@ -304,4 +324,26 @@ TEST_CASE("with the GL backend the mask's smoothing runs on the GPU and the lesi
   double diff = 0;
   for (size_t i = 0; i < cpu.map.voxels(); ++i) diff = std::max(diff, double(std::abs(cpu.map[i] - gl.map[i])));
   CHECK(diff < 1e-3);
+}
+
+TEST_CASE("a low-contrast scan whose RCA tree is rooted in the myocardium's noise: the RCA is kept and its stenoses found",
+          "[lumen]") {
+  // test9_08 drawn with seed 7 (313 HU blood): the tree's root lies in the myocardium,
+  // whose noise passes the lumen threshold, and its first branch runs ~60 mm through it
+  // before ~50 mm of RCA. By its median contrast the branch was dropped with both
+  // stenoses; its vessel run keeps it, and the tissue before it is not measured.
+  PhantomDataset d;
+  for (const PhantomSource& s : list_phantoms("test9", 7))
+    if (s.name == "test9_08") d = s.generate();
+  REQUIRE(d.name == "test9_08");
+  const LumenProfileResult r = detect_lesions(d.image, defaults());
+  REQUIRE(d.meta["stenoses"].size() == 2);
+  for (const auto& st : d.meta["stenoses"]) {
+    const auto c = st["centre_mm"].get<std::array<double, 3>>();
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Lesion& l : r.lesions)
+      if (l.significant) nearest = std::min(nearest, distance(l.centre_mm, c));
+    INFO(st.dump());
+    CHECK(nearest < 0.5 * st["length_mm"].get<double>() + 2.0);
+  }
 }
