@@ -5,6 +5,7 @@
 // drawn anew, its stenoses as specified): the scores per seed, and pooled over all.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "app/command.h"
@@ -36,7 +37,13 @@ Command bench_lesions_command(CLI::App& parent) {
   app->add_flag("-v,--verbose", o->verbose, "Print every stenosis and lesion");
   app->add_option("--seed", o->seeds, "Phantom seeds (tortuosity and noise; one or more): each dataset is made once per seed")
       ->capture_default_str()
-      ->expected(1, -1);
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return v.empty() || v.find_first_not_of("0123456789") != std::string::npos
+                       ? std::string("expected a non-negative integer, got '" + v + "'")
+                       : std::string();
+          },
+          "UINT"));
   add_set_option(app, o->set);
   return {app, [o] {
             const ParamSet params = Registry::instance().resolve(PluginKind::Measure, "lumen_profile", o->set);
@@ -47,6 +54,8 @@ Command bench_lesions_command(CLI::App& parent) {
             std::vector<std::vector<eval::LesionScore>> froc(froc_t.size());
             nlohmann::json rows = nlohmann::json::array();
             double total_s = 0;
+            std::sort(o->seeds.begin(), o->seeds.end());  // a seed named twice is one draw
+            o->seeds.erase(std::unique(o->seeds.begin(), o->seeds.end()), o->seeds.end());
             const bool many = o->seeds.size() > 1;
             std::vector<std::pair<uint64_t, std::vector<eval::LesionScore>>> per_seed;
             for (const uint64_t seed : o->seeds) {
@@ -97,18 +106,18 @@ Command bench_lesions_command(CLI::App& parent) {
             const eval::LesionScore all = eval::pool(scores);
             const double n = static_cast<double>(scores.size());
             nlohmann::json seed_rows = nlohmann::json::array();
-            if (many)
-              for (const auto& [seed, ss] : per_seed) {
-                const eval::LesionScore one = eval::pool(ss);
-                const double m = static_cast<double>(ss.size());
+            for (const auto& [seed, ss] : per_seed) {
+              const eval::LesionScore one = eval::pool(ss);
+              const double m = static_cast<double>(ss.size());
+              if (many)
                 fmt::print("seed {}: sensitivity {:.1f} % ({}/{}), FP/volume {:.2f}, PPV {:.1f} %, degree error {:.1f} pts\n",
                            seed, 100 * one.sensitivity, one.tp, one.tp + one.fn, one.fp / m, 100 * one.ppv,
                            one.degree_error_points);
-                nlohmann::json j = one.to_json();
-                j["seed"] = seed;
-                j["fp_per_volume"] = one.fp / m;
-                seed_rows.push_back(j);
-              }
+              nlohmann::json j = one.to_json();
+              j["seed"] = seed;
+              j["fp_per_volume"] = one.fp / m;
+              seed_rows.push_back(j);
+            }
             fmt::print("{}: {} datasets, T {:g}: sensitivity {:.1f} % ({}/{}), FP/volume {:.2f}, PPV {:.1f} %, degree error "
                        "{:.1f} pts ({} matched), weighted kappa {:.2f}, {:.1f} s\n",
                        o->suite, scores.size(), T, 100 * all.sensitivity, all.tp, all.tp + all.fn, all.fp / n,

@@ -128,12 +128,15 @@ double psf_sigma_from_sections(const std::vector<std::vector<CrossSection>>& sec
 
 namespace {
 
-// Diffuse lesions reach 10 mm (issue 13's phantoms): a root's low-contrast start at most
-// this long may be an ostial stenosis's narrow lumen, not tissue.
+// Diffuse lesions and bridged occlusions reach 10 mm (issue 13's phantoms, max_gap_mm): a
+// low-contrast run at most this long may be a stenosis's narrow lumen, not tissue.
 constexpr double kLongestLesionMm = 10.0;
 // A path from tissue into a vessel crosses its wall: sections within this of the
 // crossing cut the wall obliquely.
 constexpr double kWallCrossingMm = 2.0;
+// Inside a branch a lesion's low contrast reaches beyond it by the blur: a run through
+// tissue there must be longer than this.
+constexpr double kLongestInnerRunMm = kLongestLesionMm + 2 * kWallCrossingMm;
 
 }  // namespace
 
@@ -152,12 +155,12 @@ void trim_tissue_ends(const Branch& b, BranchProfile& pr, double min_contrast_hu
       break;
     }
   for (size_t k = last == n ? 0 : last + 1; k < n; ++k) drop(k);
-  // Before it, a run without vessel contrast longer than the longest lesion is tissue
-  // that the branch passes through (a root traced in from a low-contrast scan's
-  // myocardium, bridged to the vessel), not a stenosis: a side branch's start inside its
-  // parent's lumen and an ostial stenosis's narrow start are shorter. Neither it nor the
-  // kWallCrossingMm beside it, where the path crosses the vessel's wall obliquely, is
-  // measured.
+  // Before it, a run without vessel contrast longer than the longest lesion (at the
+  // branch's start) or kLongestInnerRunMm (inside) is tissue that the branch passes
+  // through (a root traced in from a low-contrast scan's myocardium, bridged to the
+  // vessel), not a stenosis: a side branch's start inside its parent's lumen and an
+  // ostial stenosis's narrow start are shorter. Neither it nor the kWallCrossingMm
+  // beside it, where the path crosses the vessel's wall obliquely, is measured.
   for (size_t k = 0; last < n && k < last;) {
     if (local[k] >= min_contrast_hu) {
       ++k;
@@ -165,7 +168,7 @@ void trim_tissue_ends(const Branch& b, BranchProfile& pr, double min_contrast_hu
     }
     size_t e = k;
     while (e + 1 < last && local[e + 1] < min_contrast_hu) ++e;
-    if (arc[e] - arc[k] > kLongestLesionMm) {
+    if (arc[e] - arc[k] > (k == 0 ? kLongestLesionMm : kLongestInnerRunMm)) {
       const double lo = k > 0 ? arc[k] - kWallCrossingMm : arc[k], hi = arc[e] + kWallCrossingMm;
       for (size_t j = 0; j < n; ++j)
         if (arc[j] >= lo && arc[j] <= hi) drop(j);

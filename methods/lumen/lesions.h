@@ -41,10 +41,11 @@ struct BranchProfile {
   std::vector<double> lumen_area_mm2;        // A: the ray integral (cross_section.h), deconvolved along the arc
   std::vector<double> diameter_mm;           // d = 2 sqrt(A / pi)
   std::vector<double> reference_mm, degree, area_degree;
-  std::vector<uint8_t> measurable;  // 0 at the branch ends and inside a parent's lumen
-  // The branch's last point lies at a wide structure (the aorta): the tree was rooted at
-  // another wide structure (a chamber) and reaches its ostium from the wrong side, so a
-  // run at its end is an ostial lesion, not the vessel's distal end.
+  std::vector<uint8_t> measurable;  // 0 at the branch ends, inside a parent's lumen, at masked sections and in tissue runs
+  // The branch's last point, and its tree's root, lie within kAnchorReachMm of a wide
+  // structure: the tree was rooted at one (a chamber) and reaches the other (the aorta's
+  // ostium) from the wrong side, so a run at this end is an ostial lesion, not the
+  // vessel's distal end.
   bool ends_at_wide = false;
 };
 
@@ -70,14 +71,15 @@ BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections
 // median; 0 when fewer than 20 sections have one).
 double psf_sigma_from_sections(const std::vector<std::vector<CrossSection>>& sections);
 
-// A branch's ends that run through tissue, not vessel, are not measured: after the last
-// point whose centre-to-background contrast (median over +-1 mm) reaches
-// `min_contrast_hu` (a bridge past the vessel's end) and, for a tree's root, before the
-// first one when that lies more than 10 mm in (a root traced in from soft tissue such as
-// a myocardium near the lumen threshold, bridged to the vessel; a shorter narrow start
-// may be an ostial stenosis); a side branch starts in its parent's lumen (one whose
-// parent was dropped as low contrast is a root). Between, a run without that contrast
-// longer than 10 mm is tissue the branch passes through, and is not measured either.
+// Runs of a branch through tissue, not vessel, are not measured (contrast: the centre-to-
+// background contrast, median over +-1 mm, against `min_contrast_hu`):
+//   - after its last point with that contrast (a bridge past the vessel's end);
+//   - before that point, a run without it that starts the branch and is longer than the
+//     longest lesion (10 mm: a root traced in from a low-contrast scan's myocardium and
+//     bridged to the vessel; an ostial stenosis's narrow start and a side branch's start
+//     in its parent's lumen are shorter), or one inside the branch longer than 14 mm (an
+//     occlusion of up to 10 mm with its blurred ends stays measured), each with the 2 mm
+//     on either side where the path crosses the vessel's wall.
 void trim_tissue_ends(const Branch& b, BranchProfile& profile, double min_contrast_hu);
 
 // A run with no healthy measured point after it is where the vessel ends (its distal

@@ -176,7 +176,7 @@ ParamSchema lumen_profile_params() {
       float_param("side_bridge_gap_fraction", 0.3, 0, 1, "", "a side bridge's gap must hold plaque or a residual lumen, not fat: the median, over the bridge's points, of the brightest CT within 1 mm of each is at least tissue + this (lumen - tissue) (diagnostics: stenosed or occluded ostia 0.39-0.65, fat between two vessels that come near 0.12-0.22; the 1 mm peak holds the scan's noise, so a noise-free plaque-only gap reads its plaque alone, 0.24-0.36)"),
       float_param("smooth_mm", 0.6, 0, 5, "mm", "Gaussian smoothing of the centreline along its arc"),
       float_param("step_mm", 0.25, 0.05, 2, "mm", "centreline point spacing"),
-      float_param("min_contrast_fraction", 0.5, 0, 1, "", "branches whose centre-to-surroundings contrast is below this share of the scan's lumen-tissue contrast are not coronaries"),
+      float_param("min_contrast_fraction", 0.5, 0, 1, "", "branches whose centre-to-surroundings contrast is below this share of the scan's lumen-tissue contrast are not coronaries, unless they run 10 mm above it (then only their runs through tissue longer than 10 mm, or 14 mm inside a branch, are not measured)"),
       float_param("disc_margin_mm", 1.5, 0.2, 5, "mm", "cross-section disc radius: local radius + margin (holds the blurred lumen)"),
       float_param("ring_mm", 1.0, 0.2, 5, "mm", "width of the background ring outside the disc"),
       float_param("sample_mm", 0.1, 0.02, 1, "mm", "cross-section sampling step"),
@@ -282,17 +282,25 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
     r.profiles[b] = branch_profile(r.tree.branches[b], std::move(sections[b]), p.mask_neighbours ? 0.0 : excluded[b],
                                    junction[b], p.lesions, r.psf_sigma_mm);
   });
-  // A branch whose last point lies where a tree would be anchored (within kAnchorReachMm
-  // of a wide structure) ends at an ostium.
+  // A branch of an anchored tree (its root within kAnchorReachMm of a wide structure)
+  // whose last point lies within that of a wide structure too ends at an ostium: the tree
+  // was rooted at a chamber and reaches the aorta from the wrong side.
   if (!mask.to_wide_mm.empty()) {
     const Geometry& g = mask.to_wide_mm.geometry();
-    for (size_t b = 0; b < nb; ++b) {
-      const Branch& br = r.tree.branches[b];
-      if (br.points.empty()) continue;
-      const auto at = g.to_index(br.points.back().position_mm);
+    auto at_wide = [&](const CentrelinePoint& pt) {
+      const auto at = g.to_index(pt.position_mm);
       std::array<int64_t, 3> v{};
       for (int a = 0; a < 3; ++a) v[a] = std::clamp<int64_t>(std::llround(at[a]), 0, g.size[a] - 1);
-      r.profiles[b].ends_at_wide = mask.to_wide_mm(v[0], v[1], v[2]) < kAnchorReachMm;
+      return mask.to_wide_mm(v[0], v[1], v[2]) < kAnchorReachMm;
+    };
+    for (size_t b = 0; b < nb; ++b) {
+      const Branch& br = r.tree.branches[b];
+      size_t root = b;
+      for (size_t hops = 0; r.tree.branches[root].parent >= 0 && hops < nb; ++hops)
+        root = static_cast<size_t>(r.tree.branches[root].parent);
+      const Branch& rb = r.tree.branches[root];
+      r.profiles[b].ends_at_wide = !br.points.empty() && !rb.points.empty() && at_wide(rb.points.front()) &&
+                                   at_wide(br.points.back());
     }
   }
   drop_low_contrast(r, p.min_contrast_fraction);

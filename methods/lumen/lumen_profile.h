@@ -22,7 +22,7 @@ struct LumenProfileParams {
   CentrelineParams centrelines;
   CrossSectionParams cross_section;
   LesionParams lesions;
-  double min_contrast_fraction = 0;            // a branch's median centre - ring contrast, of lumen - tissue
+  double min_contrast_fraction = 0;            // a branch's median centre - ring contrast (or 10 mm above it), of lumen - tissue
   double side_bridge_fraction = 0;             // side bridges: a cut-off tree's median CT, of lumen - tissue above tissue
   double side_bridge_gap_fraction = 0;         // side bridges: the gap's level (median of its 1 mm peaks), of lumen - tissue above tissue
   bool mask_neighbours = true;                 // rays into a parent's or child's lumen are masked

@@ -111,6 +111,15 @@ TEST_CASE("stenomap bench lesions --seed: each dataset once per seed, the scores
   CHECK(j2["seeds"][0]["tp"] == j1["pooled"]["tp"]);
   CHECK(j2["seeds"][0]["fp"] == j1["pooled"]["fp"]);
   CHECK(j2["seeds"][0]["degree_error_points"].get<double>() == Approx(j1["pooled"]["degree_error_points"].get<double>()));
-  // The provenance records the seeds.
+  // The provenance records the seeds; one seed has its row too.
   CHECK(j2["provenance"].dump().find("\"seeds\":[1,2]") != std::string::npos);
+  CHECK(j1["seeds"].size() == 1);
+  // A seed named twice is one draw; a seed that is not a non-negative integer is an error.
+  const auto twice = run_cli(base + " --seed 2 1 2 --json " + (dir / "twice.json"));
+  REQUIRE(twice.exit_code == 0);
+  CHECK(nlohmann::json::parse(read_file(dir / "twice.json"))["datasets"].size() == j2["datasets"].size());
+  const auto bad = run_cli(base + " --seed -1 --json " + (dir / "bad.json"));
+  CHECK(bad.exit_code != 0);
+  CHECK(bad.output.find("--seed: expected a non-negative integer") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "bad.json"));
 }
