@@ -7,6 +7,7 @@
 #include <sys/mman.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <new>
 #include <limits>
@@ -41,6 +42,13 @@ std::array<double, 3> Geometry::to_physical(const std::array<double, 3>& idx) co
     for (int c = 0; c < 3; ++c) p[r] += direction[3 * r + c] * spacing[c] * idx[c];
   }
   return p;
+}
+
+std::array<int64_t, 3> Geometry::nearest_voxel(const std::array<double, 3>& point) const {
+  const auto c = to_index(point);
+  std::array<int64_t, 3> v{};
+  for (int a = 0; a < 3; ++a) v[a] = std::clamp<int64_t>(std::llround(c[a]), 0, std::max<int64_t>(size[a] - 1, 0));
+  return v;
 }
 
 std::array<double, 3> Geometry::to_index(const std::array<double, 3>& point) const {

@@ -27,6 +27,8 @@ struct Geometry {
   std::array<double, 3> to_physical(const std::array<double, 3>& index) const;
   // Continuous index of a physical point (mm).
   std::array<double, 3> to_index(const std::array<double, 3>& point) const;
+  // The voxel nearest to a physical point (mm), clamped into the grid.
+  std::array<int64_t, 3> nearest_voxel(const std::array<double, 3>& point) const;
   std::string describe() const;  // "512x512x300 @ 0.35x0.35x0.45 mm"
 };
 

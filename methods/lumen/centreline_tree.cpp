@@ -573,10 +573,7 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
         }
       }
       for (auto& cp : b.points) {
-        const auto idx = g.to_index(cp.position_mm);
-        const int64_t x = std::clamp<int64_t>(std::llround(idx[0]), 0, g.size[0] - 1);
-        const int64_t y = std::clamp<int64_t>(std::llround(idx[1]), 0, g.size[1] - 1);
-        const int64_t z = std::clamp<int64_t>(std::llround(idx[2]), 0, g.size[2] - 1);
+        const auto [x, y, z] = g.nearest_voxel(cp.position_mm);
         cp.radius_mm = depth(x, y, z);
       }
       // A branch is bridged when it runs along the middle of one of the bridges.

@@ -140,13 +140,20 @@ constexpr double kLongestInnerRunMm = kLongestLesionMm + 2 * kWallCrossingMm;
 
 }  // namespace
 
-void trim_tissue_ends(const Branch& b, BranchProfile& pr, double min_contrast_hu) {
-  const size_t n = b.points.size();
-  if (n == 0) return;
+std::vector<double> local_contrast(const Branch& b, const BranchProfile& pr) {
+  const size_t n = std::min(b.points.size(), pr.sections.size());
   std::vector<double> contrast(n), arc(n);
   for (size_t k = 0; k < n; ++k)
     contrast[k] = pr.sections[k].centre_hu - pr.sections[k].background_hu, arc[k] = b.points[k].arc_mm;
-  const std::vector<double> local = running_quantile(contrast, arc, 1.0, 0.5);
+  return running_quantile(contrast, arc, 1.0, 0.5);
+}
+
+void trim_tissue_ends(const Branch& b, BranchProfile& pr, double min_contrast_hu) {
+  const std::vector<double> local = local_contrast(b, pr);
+  const size_t n = local.size();
+  if (n == 0) return;
+  std::vector<double> arc(n);
+  for (size_t k = 0; k < n; ++k) arc[k] = b.points[k].arc_mm;
   auto drop = [&](size_t k) { pr.measurable[k] = 0, pr.degree[k] = pr.area_degree[k] = 0; };
   size_t last = n;  // the last point that is vessel
   for (size_t k = n; k-- > 0;)

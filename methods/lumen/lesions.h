@@ -71,6 +71,10 @@ BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections
 // median; 0 when fewer than 20 sections have one).
 double psf_sigma_from_sections(const std::vector<std::vector<CrossSection>>& sections);
 
+// Per point of a branch, its centre-to-background contrast (HU), the running median over
+// +-1 mm of its sections' centre_hu - background_hu (min(points, sections) values).
+std::vector<double> local_contrast(const Branch& b, const BranchProfile& profile);
+
 // Runs of a branch through tissue, not vessel, are not measured (contrast: the centre-to-
 // background contrast, median over +-1 mm, against `min_contrast_hu`):
 //   - after its last point with that contrast (a bridge past the vessel's end);

@@ -81,7 +81,7 @@ constexpr double kVesselRunMm = 10.0;
 // A coronary is a bright tube in darker tissue: branches whose median contrast between
 // the centre and the surrounding ring is below `fraction` of the scan's lumen-tissue
 // contrast (soft tissue just above the threshold, the rims of chambers) are dropped,
-// unless they run kVesselRunMm with that contrast (median over +-1 mm, as in
+// unless they run kVesselRunMm with that contrast (local_contrast, as in
 // trim_tissue_ends): in a low-contrast scan a root can lie in the myocardium's noise
 // and its branch run tens of mm through it before it reaches the vessel, whose tissue
 // start trim_tissue_ends then cuts. The dropped branches' children become roots.
@@ -93,19 +93,15 @@ void drop_low_contrast(LumenProfileResult& r, double fraction) {
   std::vector<BranchProfile> kept_profiles;
   auto has_vessel_run = [&](size_t b) {
     const Branch& br = r.tree.branches[b];
-    const auto& sec = r.profiles[b].sections;
-    const size_t m = std::min(br.points.size(), sec.size());
-    std::vector<double> contrast(m), arc(m);
-    for (size_t k = 0; k < m; ++k) contrast[k] = sec[k].centre_hu - sec[k].background_hu, arc[k] = br.points[k].arc_mm;
-    const std::vector<double> local = running_quantile(contrast, arc, 1.0, 0.5);
+    const std::vector<double> local = local_contrast(br, r.profiles[b]);
     double from = -1;
-    for (size_t k = 0; k < m; ++k) {
+    for (size_t k = 0; k < local.size(); ++k) {
       if (local[k] < needed) {
         from = -1;
         continue;
       }
-      if (from < 0) from = arc[k];
-      if (arc[k] - from >= kVesselRunMm) return true;
+      if (from < 0) from = br.points[k].arc_mm;
+      if (br.points[k].arc_mm - from >= kVesselRunMm) return true;
     }
     return false;
   };
@@ -288,10 +284,8 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
   if (!mask.to_wide_mm.empty()) {
     const Geometry& g = mask.to_wide_mm.geometry();
     auto at_wide = [&](const CentrelinePoint& pt) {
-      const auto at = g.to_index(pt.position_mm);
-      std::array<int64_t, 3> v{};
-      for (int a = 0; a < 3; ++a) v[a] = std::clamp<int64_t>(std::llround(at[a]), 0, g.size[a] - 1);
-      return mask.to_wide_mm(v[0], v[1], v[2]) < kAnchorReachMm;
+      const auto [x, y, z] = g.nearest_voxel(pt.position_mm);
+      return mask.to_wide_mm(x, y, z) < kAnchorReachMm;
     };
     for (size_t b = 0; b < nb; ++b) {
       const Branch& br = r.tree.branches[b];

@@ -34,6 +34,9 @@ TEST_CASE("physical and index coordinates are inverse under spacing, origin and 
   CHECK(i[0] == Approx(2));
   CHECK(i[1] == Approx(3));
   CHECK(i[2] == Approx(4));
+  // The nearest voxel rounds the continuous index and clamps it into the grid.
+  CHECK(g.nearest_voxel(g.to_physical({2.4, 6.6, 3.5001})) == std::array<int64_t, 3>{2, 7, 4});
+  CHECK(g.nearest_voxel(g.to_physical({-3, 12.2, 9.6})) == std::array<int64_t, 3>{0, 9, 9});
 }
 
 TEST_CASE("8-bit maps store [0,1] as 0..255 with rounding and clamping", "[volume]") {
