@@ -216,3 +216,41 @@ TEST_CASE("with the scan's PSF a ray ends at its local half level: a plaque thin
   p.local_half_edge = false;
   CHECK(diameter_at(0.52, 45, true) == Approx(diameter_at(0.52, 45, false)));
 }
+
+TEST_CASE("noise's brightest speck in a thin vessel is not calcium; a calcification 1.5 mm long still is", "[lumen][section]") {
+  // A 2 mm vessel (blood 400 HU, fat -100, PSF 0.45 mm): its blurred core is the lumen
+  // level L, under the blood's own level, so noise of 30 HU crosses the calcium level
+  // (L + 3 sigma) at a section here and there. Calcium over less than 0.75 mm of arc is
+  // that noise, and its sections are measured as sections without calcium.
+  const auto p = section_defaults();
+  const double r = 1.0;
+  auto scene = [&](bool calcified, uint64_t seed) {
+    auto v = straight_scene(0.4, [&](double x, double y, double z) {
+      const double d = std::hypot(y, z);
+      if (d < r) return 400.0;
+      if (calcified && std::abs(x - 12.6) < 0.75 && d < r + 0.6 && y > 0.5 * d) return 750.0;
+      return -100.0;
+    }, 0.45);
+    phantoms::add_noise(v, 30, 0, seed);
+    return v;
+  };
+  int specks = 0, sections = 0;
+  for (uint64_t seed : {1, 2, 3, 4}) {
+    const auto v = scene(false, seed);
+    const Branch b = axis_branch(v, r);
+    const auto cs = measure_cross_sections(v, b, p);
+    for (size_t k = 8; k + 8 < cs.size(); ++k, ++sections) {
+      specks += cs[k].holds_calcium;
+      CAPTURE(seed, k);
+      CHECK(2 * std::sqrt(cs[k].area_mm2 / std::numbers::pi) == Approx(2 * r).epsilon(0.3));
+    }
+  }
+  CAPTURE(sections);
+  CHECK(specks == 0);
+  const auto v = scene(true, 1);
+  const auto cs = measure_cross_sections(v, axis_branch(v, r), p);
+  int calcium = 0;
+  for (const auto& s : cs) calcium += s.holds_calcium;
+  CHECK(calcium >= 6);  // 1.5 mm of arc, and more by the blur
+  CHECK(cs[cs.size() / 2].holds_calcium);
+}
