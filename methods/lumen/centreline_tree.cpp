@@ -148,8 +148,10 @@ std::vector<RawBranch> teasar(const Component& c, const std::vector<double>& dep
 }
 
 // Gaussian smoothing of a polyline along its arc (sigma in mm), ends kept, then
-// resampling every `step` mm.
-std::vector<CentrelinePoint> smooth_and_resample(const std::vector<Vec>& raw, double sigma, double step) {
+// resampling every `step` mm; the tangent at a point is the chord between the points
+// `tangent_half` mm before and after it (one-sided at the ends).
+std::vector<CentrelinePoint> smooth_and_resample(const std::vector<Vec>& raw, double sigma, double step,
+                                                 double tangent_half) {
   const size_t n = raw.size();
   std::vector<double> arc(n, 0.0);
   for (size_t k = 1; k < n; ++k) arc[k] = arc[k - 1] + norm(sub(raw[k], raw[k - 1]));
@@ -188,9 +190,10 @@ std::vector<CentrelinePoint> smooth_and_resample(const std::vector<Vec>& raw, do
     p.arc_mm = s;
     out.push_back(p);
   }
+  const size_t w = std::max<size_t>(1, static_cast<size_t>(std::lround(tangent_half / step)));
   for (size_t k = 0; k < out.size(); ++k) {
-    const auto& a = out[k == 0 ? 0 : k - 1].position_mm;
-    const auto& b = out[std::min(out.size() - 1, k + 1)].position_mm;
+    const auto& a = out[k < w ? 0 : k - w].position_mm;
+    const auto& b = out[std::min(out.size() - 1, k + w)].position_mm;
     Vec t = sub(b, a);
     const double l = norm(t);
     out[k].tangent = l > 0 ? Vec{t[0] / l, t[1] / l, t[2] / l} : Vec{0, 0, 1};
@@ -562,7 +565,7 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
       Branch b;
       b.id = static_cast<int>(tree.branches.size());
       b.parent = rb.parent < 0 ? -1 : rb.parent + offset;
-      b.points = smooth_and_resample(raw, p.smooth_mm, p.step_mm);
+      b.points = smooth_and_resample(raw, p.smooth_mm, p.step_mm, p.tangent_mm);
       if (b.parent >= 0) {
         // The parent's resampled point nearest to the junction.
         const auto& pp = tree.branches[b.parent].points;

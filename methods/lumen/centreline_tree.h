@@ -27,7 +27,9 @@
 // a side bridge, and the merged tree keeps the larger one's root. Bridges are drawn into the mask and the trees are traced again, so the
 // centreline runs straight through the gap.
 // Each branch is smoothed along its arc (Gaussian, smooth_mm) and resampled every
-// step_mm; tangents are central differences.
+// step_mm; a point's tangent is the chord between the points tangent_mm before and after
+// it (a cross-section's normal: an eccentric lumen shifts the centreline sideways over a
+// lesion's length, and a shorter chord tilts the section through the lesion).
 #include <array>
 #include <limits>
 #include <vector>
@@ -37,7 +39,7 @@
 namespace stenomap {
 
 struct CentrelineParams {
-  double min_branch_mm = 0, max_gap_mm = 0, smooth_mm = 0, step_mm = 0;
+  double min_branch_mm = 0, max_gap_mm = 0, smooth_mm = 0, step_mm = 0, tangent_mm = 0;
   // Side bridges only for trees this bright along their centreline (HU; needs the CT),
   // through a gap whose level (the median of the brightest CT within 1 mm of each of the
   // bridge's points) is at least side_bridge_gap_min_hu.

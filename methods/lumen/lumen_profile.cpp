@@ -131,7 +131,7 @@ LumenProfileParams LumenProfileParams::from(const ParamSet& s) {
                  s.get_float("threshold_fraction"), s.get_float("calcium_factor")};
   p.mask = {s.get_float("max_diameter_mm"), s.get_float("min_component_mm3"), s.get_float("mask_smooth_mm")};
   p.centrelines = {s.get_float("min_branch_mm"), s.get_float("max_gap_mm"), s.get_float("smooth_mm"),
-                   s.get_float("step_mm")};
+                   s.get_float("step_mm"), s.get_float("tangent_mm")};
   p.cross_section = {s.get_float("disc_margin_mm"), s.get_float("ring_mm"), s.get_float("sample_mm"),
                      s.get_float("calcium_factor"), s.get_float("calcium_noise_sigmas"), s.get_float("edge_margin_mm"), s.get_float("calcium_rim_mm"),
                      s.get_float("bright_factor"),
@@ -172,6 +172,9 @@ ParamSchema lumen_profile_params() {
       float_param("side_bridge_gap_fraction", 0.3, 0, 1, "", "a side bridge's gap must hold plaque or a residual lumen, not fat: the median, over the bridge's points, of the brightest CT within 1 mm of each is at least tissue + this (lumen - tissue) (diagnostics: stenosed or occluded ostia 0.39-0.65, fat between two vessels that come near 0.12-0.22; the 1 mm peak holds the scan's noise, so a noise-free plaque-only gap reads its plaque alone, 0.24-0.36)"),
       float_param("smooth_mm", 0.6, 0, 5, "mm", "Gaussian smoothing of the centreline along its arc"),
       float_param("step_mm", 0.25, 0.05, 2, "mm", "centreline point spacing"),
+      float_param("tangent_mm", 3, 0.05, 10, "mm",
+                  "a cross-section's normal is the centreline's chord between the points this far before and after "
+                  "(an eccentric lumen shifts the centreline sideways through a lesion; a short chord tilts the section)"),
       float_param("min_contrast_fraction", 0.5, 0, 1, "", "branches whose centre-to-surroundings contrast is below this share of the scan's lumen-tissue contrast are not coronaries, unless they run 10 mm above it (then only their runs through tissue longer than 10 mm, or 14 mm inside a branch, are not measured)"),
       float_param("disc_margin_mm", 1.5, 0.2, 5, "mm", "cross-section disc radius: local radius + margin (holds the blurred lumen)"),
       float_param("ring_mm", 1.0, 0.2, 5, "mm", "width of the background ring outside the disc"),

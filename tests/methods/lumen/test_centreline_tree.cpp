@@ -183,3 +183,48 @@ TEST_CASE("a CT on another grid than the mask is refused", "[lumen][centreline][
   CHECK_THROWS_AS(extract_centrelines(s.mask, Volume<float>(), params(), &ct), std::invalid_argument);
   CHECK_NOTHROW(extract_centrelines(s.mask, Volume<float>(), params(), &s.ct));
 }
+
+TEST_CASE("a cross-section's normal follows the vessel's axis through an eccentric lesion, not the lumen's sideways shift",
+          "[lumen][centreline]") {
+  // A vessel along x (radius 1.8 mm) narrowed to half its diameter over 4 mm (cosine
+  // profile), its lumen shifted by 0.6 (R - r) towards +y: the centreline follows the
+  // lumen's centre, 0.54 mm aside at the lesion's centre, steepest (~23 degrees) on its
+  // flanks. The chord over +-tangent_mm spans the lesion.
+  Geometry g;
+  g.size = {150, 40, 40};
+  g.spacing = {0.2, 0.2, 0.2};
+  Volume<uint8_t> mask(g);
+  const double R = 1.8, s0 = 15, L = 4;
+  auto shift = [&](double x, double& r) {
+    const double u = (x - s0) / L;
+    const double p = std::abs(u) < 0.5 ? 0.5 * (1 + std::cos(2 * M_PI * u)) : 0.0;
+    r = R * (1 - 0.5 * p);
+    return 0.6 * (R - r);
+  };
+  for (int64_t z = 0; z < g.size[2]; ++z)
+    for (int64_t y = 0; y < g.size[1]; ++y)
+      for (int64_t x = 0; x < g.size[0]; ++x) {
+        const Vec q = g.to_physical({double(x), double(y), double(z)});
+        double r = 0;
+        const double c = shift(q[0], r);
+        if (std::hypot(q[1] - 4 - c, q[2] - 4) <= r) mask(x, y, z) = 1;
+      }
+  auto steepest_tilt = [&](double tangent_mm) {
+    CentrelineParams p = params();
+    p.tangent_mm = tangent_mm;
+    const CentrelineTree t = extract_centrelines(mask, Volume<float>(), p);
+    REQUIRE(t.branches.size() == 1);
+    double tilt = 0, aside = 0;
+    for (const auto& pt : t.branches[0].points) {
+      if (std::abs(pt.position_mm[0] - s0) > L / 2) continue;
+      tilt = std::max(tilt, std::acos(std::min(1.0, std::abs(pt.tangent[0]))) * 180 / M_PI);
+      aside = std::max(aside, pt.position_mm[1] - 4);
+    }
+    CHECK(aside > 0.35);  // the centreline does follow the lumen
+    return tilt;
+  };
+  const double one_step = steepest_tilt(0.25), chord = steepest_tilt(3);
+  CAPTURE(one_step, chord);
+  CHECK(one_step > 12);
+  CHECK(chord < 6);
+}
