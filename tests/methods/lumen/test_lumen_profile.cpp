@@ -5,7 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
+
+#include <unistd.h>
 
 #include "framework/registry/registry.h"
 #include "framework/volume/hu_check.h"
@@ -346,4 +350,50 @@ TEST_CASE("a low-contrast scan whose RCA tree is rooted in the myocardium's nois
     INFO(st.dump());
     CHECK(nearest < 0.5 * st["length_mm"].get<double>() + 2.0);
   }
+}
+
+TEST_CASE("a branch that reaches a wide structure, in a tree rooted at one, ends at an ostium; one that ends in fat does not",
+          "[lumen]") {
+  // An aorta (radius 6 mm) and a chamber (radius 5 mm) 24 mm apart, both wider than
+  // max_diameter_mm; one vessel joins them (its tree is rooted at one of them and its
+  // branch ends at the other: a run there is an ostial lesion, not the vessel's end), a
+  // second leaves the aorta and ends in fat.
+  const auto dir = std::filesystem::temp_directory_path() / fmt::format("stenomap_ostial_ends_{}", ::getpid());
+  std::filesystem::create_directories(dir);
+  const auto spec = dir / "ostial_ends.yaml";
+  {
+    std::ofstream f(spec);
+    f << "name: ostial_ends\nsize: [120, 90, 70]\nspacing: [0.4, 0.4, 0.4]\nbackground_hu: -100\n"
+         "imaging: {noise_hu: 10, blur_mm: 0.4}\n"
+         "tubes:\n  - {name: aorta, centreline: {type: straight, from: [6, 18, -5], to: [6, 18, 40]}, radius_mm: 6, "
+         "lumen_hu: 420}\n"
+         "blobs:\n  - {name: chamber, centre: [42, 18, 14], radius_mm: 5, hu: 400}\n"
+         "vessels:\n"
+         "  - {name: LAD, centreline: {type: straight, from: [11.5, 18, 14], to: [37.5, 18, 14]}, radius_mm: 1.5, "
+         "lumen_hu: 410}\n"
+         "  - {name: LCX, centreline: {type: straight, from: [11.5, 18, 24], to: [36, 26, 24]}, radius_mm: 1.5, "
+         "lumen_hu: 410}\n";
+    REQUIRE(f.good());
+  }
+  const auto data = generate_phantoms(spec.string(), 1);
+  std::filesystem::remove_all(dir);
+  REQUIRE(data.size() == 1);
+  const LumenProfileResult r = detect_lesions(data[0].image, defaults());
+  const std::array<double, 3> fat_end{36, 26, 24};
+  int joining = 0, in_fat = 0;
+  for (size_t b = 0; b < r.tree.branches.size(); ++b) {
+    const auto& pts = r.tree.branches[b].points;
+    REQUIRE(!pts.empty());
+    const auto& last = pts.back().position_mm;
+    INFO("branch " << b << " ends at " << last[0] << ", " << last[1] << ", " << last[2]);
+    if (distance(last, fat_end) < 3) {
+      ++in_fat;
+      CHECK_FALSE(r.profiles[b].ends_at_wide);
+    } else if (std::abs(last[1] - 18) < 2 && std::abs(last[2] - 14) < 2) {
+      ++joining;
+      CHECK(r.profiles[b].ends_at_wide);
+    }
+  }
+  CHECK(joining == 1);
+  CHECK(in_fat == 1);
 }
