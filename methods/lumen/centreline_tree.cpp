@@ -190,7 +190,7 @@ std::vector<CentrelinePoint> smooth_and_resample(const std::vector<Vec>& raw, do
     p.arc_mm = s;
     out.push_back(p);
   }
-  const size_t w = std::max<size_t>(1, static_cast<size_t>(std::lround(tangent_half / step)));
+  const size_t w = std::max<size_t>(1, static_cast<size_t>(std::lround(std::max(0.0, tangent_half) / step)));
   for (size_t k = 0; k < out.size(); ++k) {
     const auto& a = out[k < w ? 0 : k - w].position_mm;
     const auto& b = out[std::min(out.size() - 1, k + w)].position_mm;

@@ -508,7 +508,11 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
   }
   // Calcium found over less than kMinCalciumRunMm of arc is the noise's brightest speck,
   // not a calcification (blurred along the vessel too): those sections are measured as
-  // sections without calcium, their calcium level out of reach.
+  // sections without calcium, their calcium level out of reach. A run at a branch's end
+  // may be the visible part of a longer calcification and stays. The sections' spacing
+  // is the branch's length over a whole number of steps, a little under or over step_mm,
+  // so the length is compared with half a step of slack.
+  const double step = n > 1 ? (arc[n - 1] - arc[0]) / static_cast<double>(n - 1) : 0.0;
   for (size_t k = 0; k < n;) {
     if (!out[k].holds_calcium) {
       ++k;
@@ -516,8 +520,7 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
     }
     size_t e = k;
     while (e + 1 < n && out[e + 1].holds_calcium) ++e;
-    const double step = n > 1 ? arc[n - 1] / static_cast<double>(n - 1) : 0.0;
-    if (arc[e] - arc[k] + step < kMinCalciumRunMm)
+    if (k > 0 && e + 1 < n && static_cast<double>(e - k + 1) * step < kMinCalciumRunMm - 0.5 * step)
       for (size_t q = k; q <= e; ++q) {
         CrossSection& cs = out[q];
         cs.calcium_hu = std::numeric_limits<double>::infinity();

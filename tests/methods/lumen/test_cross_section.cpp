@@ -242,6 +242,7 @@ TEST_CASE("noise's brightest speck in a thin vessel is not calcium; a calcificat
     for (size_t k = 8; k + 8 < cs.size(); ++k, ++sections) {
       specks += cs[k].holds_calcium;
       CAPTURE(seed, k);
+      CHECK(cs[k].calcium_mm2 == 0);
       CHECK(2 * std::sqrt(cs[k].area_mm2 / std::numbers::pi) == Approx(2 * r).epsilon(0.3));
     }
   }
