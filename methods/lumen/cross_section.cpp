@@ -208,16 +208,17 @@ struct NearbyLumen {
   }
 };
 
+// A calcification is blurred along the vessel as well: its calcium spans at least this
+// much of the arc (test9, seeds 1-3: every calcified or mixed lesion's run of calcium
+// sections spans >= 1.25 mm; 7 of the 8 runs of 1-2 sections lay > 6 mm from any lesion).
+constexpr double kMinCalciumRunMm = 0.75;
+
 // The lumen's own centre in a section holding calcium (cross_section.h): on a grid of
 // kOriginStepMm over the disc of radius r_loc, smoothed 3 x 3, the sample that lies
 // deepest inside the blood-level band, maximising min(distance to a sample >= bright_hu,
 // distance to a sample < half) (chamfer distances, 3-4 weights). Nullopt when no sample
 // lies kMinOriginDepthMm deep: no lumen beside the calcium to centre on.
 constexpr double kOriginStepMm = 0.1;
-// A calcification is blurred along the vessel as well: its calcium spans at least this
-// much of the arc (test9, seeds 1-3: every calcified or mixed lesion's run of calcium
-// sections spans >= 1.25 mm; 7 of the 8 runs of 1-2 sections lay > 6 mm from any lesion).
-constexpr double kMinCalciumRunMm = 0.75;
 constexpr double kMinOriginDepthMm = 0.15;
 
 std::optional<Vec> lumen_origin(const auto& sample, const CentrelinePoint& cp, double r_loc, double half,
@@ -493,6 +494,10 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
   }
 
   // Pass 2: the area, ray by ray.
+  auto measure = [&](size_t k, CrossSection& cs) {
+    const double r = std::max(r_local[k], 0.5);
+    measure_rays(on_ct, on_ct, true, branch.points[k], r, p, nearby_lumen(branch.points[k], r, p, neighbours), cs);
+  };
   std::vector<CrossSection> out(n);
   for (size_t k = 0; k < n; ++k) {
     CrossSection& cs = out[k];
@@ -503,8 +508,7 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
     // Calcium is brighter than blood by a share of the contrast, and by enough noise
     // sigmas that noise in the lumen is not calcium.
     cs.calcium_hu = std::max(calcium_threshold(B[k], L[k], p.calcium_factor), L[k] + p.calcium_noise_sigmas * sigma[k]);
-    const double r = std::max(r_local[k], 0.5);
-    measure_rays(on_ct, on_ct, true, branch.points[k], r, p, nearby_lumen(branch.points[k], r, p, neighbours), cs);
+    measure(k, cs);
   }
   // Calcium found over less than kMinCalciumRunMm of arc is the noise's brightest speck,
   // not a calcification (blurred along the vessel too): those sections are measured as
@@ -525,8 +529,7 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
         CrossSection& cs = out[q];
         cs.calcium_hu = std::numeric_limits<double>::infinity();
         cs.area_mm2 = cs.calcium_mm2 = cs.edge_width_mm = cs.masked_share = 0;
-        const double r = std::max(r_local[q], 0.5);
-        measure_rays(on_ct, on_ct, true, branch.points[q], r, p, nearby_lumen(branch.points[q], r, p, neighbours), cs);
+        measure(q, cs);
       }
     k = e + 1;
   }

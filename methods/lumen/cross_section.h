@@ -36,6 +36,9 @@
 // min(distance to a sample >= bright level, distance to a sample below the half level)
 // when that depth is >= 0.15 mm; otherwise from the centreline point (a lumen merged
 // with its calcium into one blob has its centreline through the calcium).
+// Calcium in fewer sections than span 0.75 mm of arc (1-2 at 0.25 mm), not at a branch's
+// end, is noise's brightest speck (a calcification is blurred along the vessel too):
+// those sections are measured again as sections without calcium (C out of reach).
 // Pass 3 (remeasure_sections), with the scan's PSF sigma s, "local half edge"
 // (local_half_edge): every section that holds no calcium is measured again, and a ray
 // that ends at an edge ends where S first falls below (L + b) / 2, the half level between

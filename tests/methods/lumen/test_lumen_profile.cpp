@@ -5,11 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <limits>
-
-#include <unistd.h>
 
 #include "framework/registry/registry.h"
 #include "framework/volume/hu_check.h"
@@ -18,6 +14,7 @@
 #include "methods/lumen/lesion_files.h"
 #include "methods/lumen/lumen_profile.h"
 #include "phantoms/phantom.h"
+#include "tests/support.h"
 
 using namespace stenomap;
 
@@ -358,25 +355,20 @@ TEST_CASE("a branch that reaches a wide structure, in a tree rooted at one, ends
   // max_diameter_mm; one vessel joins them (its tree is rooted at one of them and its
   // branch ends at the other: a run there is an ostial lesion, not the vessel's end), a
   // second leaves the aorta and ends in fat.
-  const auto dir = std::filesystem::temp_directory_path() / fmt::format("stenomap_ostial_ends_{}", ::getpid());
-  std::filesystem::create_directories(dir);
-  const auto spec = dir / "ostial_ends.yaml";
-  {
-    std::ofstream f(spec);
-    f << "name: ostial_ends\nsize: [120, 90, 70]\nspacing: [0.4, 0.4, 0.4]\nbackground_hu: -100\n"
-         "imaging: {noise_hu: 10, blur_mm: 0.4}\n"
-         "tubes:\n  - {name: aorta, centreline: {type: straight, from: [6, 18, -5], to: [6, 18, 40]}, radius_mm: 6, "
-         "lumen_hu: 420}\n"
-         "blobs:\n  - {name: chamber, centre: [42, 18, 14], radius_mm: 5, hu: 400}\n"
-         "vessels:\n"
-         "  - {name: LAD, centreline: {type: straight, from: [11.5, 18, 14], to: [37.5, 18, 14]}, radius_mm: 1.5, "
-         "lumen_hu: 410}\n"
-         "  - {name: LCX, centreline: {type: straight, from: [11.5, 18, 24], to: [36, 26, 24]}, radius_mm: 1.5, "
-         "lumen_hu: 410}\n";
-    REQUIRE(f.good());
-  }
-  const auto data = generate_phantoms(spec.string(), 1);
-  std::filesystem::remove_all(dir);
+  const test::TempDir dir;
+  const std::string spec = dir / "ostial_ends.yaml";
+  test::write_file(spec,
+                   "name: ostial_ends\nsize: [120, 90, 70]\nspacing: [0.4, 0.4, 0.4]\nbackground_hu: -100\n"
+                   "imaging: {noise_hu: 10, blur_mm: 0.4}\n"
+                   "tubes:\n  - {name: aorta, centreline: {type: straight, from: [6, 18, -5], to: [6, 18, 40]}, radius_mm: 6, "
+                   "lumen_hu: 420}\n"
+                   "blobs:\n  - {name: chamber, centre: [42, 18, 14], radius_mm: 5, hu: 400}\n"
+                   "vessels:\n"
+                   "  - {name: LAD, centreline: {type: straight, from: [11.5, 18, 14], to: [37.5, 18, 14]}, radius_mm: 1.5, "
+                   "lumen_hu: 410}\n"
+                   "  - {name: LCX, centreline: {type: straight, from: [11.5, 18, 24], to: [36, 26, 24]}, radius_mm: 1.5, "
+                   "lumen_hu: 410}\n");
+  const auto data = generate_phantoms(spec, 1);
   REQUIRE(data.size() == 1);
   const LumenProfileResult r = detect_lesions(data[0].image, defaults());
   const std::array<double, 3> fat_end{36, 26, 24};
