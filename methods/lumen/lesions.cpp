@@ -55,6 +55,18 @@ std::vector<double> local_linear(const std::vector<double>& d, const std::vector
 
 }  // namespace
 
+std::vector<uint8_t> junction_zone(const Branch& b, const std::vector<CrossSection>& sections, double margin_mm) {
+  const size_t n = std::min(b.points.size(), sections.size());
+  std::vector<uint8_t> zone(b.points.size(), 0);
+  for (size_t k = 0; k < n; ++k) {
+    if (!(sections[k].masked_share > 0)) continue;
+    const double at = b.points[k].arc_mm;
+    for (size_t j = k; j-- > 0 && at - b.points[j].arc_mm <= margin_mm;) zone[j] = 1;
+    for (size_t j = k; j < b.points.size() && b.points[j].arc_mm - at <= margin_mm; ++j) zone[j] = 1;
+  }
+  return zone;
+}
+
 BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections, double excluded_start_mm,
                              const std::vector<uint8_t>& junction, const LesionParams& p, double psf_sigma_mm) {
   BranchProfile pr;

@@ -199,7 +199,7 @@ ParamSchema lumen_profile_params() {
       float_param("min_degree", 0.3, 0, 1, "", "lesions with a lower peak degree are not listed"),
       bool_param("mask_neighbours", true, "rays that run into a parent's or child's lumen are masked, so a side branch is measured up to its origin (else its first parent radius + own radius + disc_margin_mm are not measured)"),
       bool_param("split_junctions", true, "a parent's rays are masked only where they are nearer to a side branch's centreline than to the parent's axis, so the parent is measured through the junction on the side away from the branch (else every ray within the branch's radius + 0.5 mm of its points is masked, and the parent's sections where it leaves go unmeasured)"),
-      float_param("junction_margin_mm", 0.5, 0, 10, "mm", "a parent's points within a side branch's radius + this of where it leaves do not fit the reference (its rays into the branch are masked; this is the branch lumen's blur)"),
+      float_param("junction_margin_mm", 0.5, 0, 10, "mm", "points within this of a section whose rays run into a neighbouring branch's lumen (its blur) do not fit the reference (without mask_neighbours: a parent's points within a side branch's radius + this of where it leaves)"),
       float_param("max_masked_share", 0.5, 0, 1, "", "a cross-section with more of its rays masked is not measured"),
       float_param("map_taper", 0.05, 0, 0.5, "", "the map's value falls by this share of the degree from a lesion's centreline to its wall (its peak lies on the centreline)"),
       float_param("T_constrict", 0.45, 0, 1, "", "a lesion is significant at this degree (chosen on test9); the map's detection threshold"),
@@ -231,7 +231,8 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
   const size_t nb = r.tree.branches.size();
   r.profiles.resize(nb);
   // Junction zones: a side branch's cross-sections hold its parent's lumen until they
-  // are clear of it, and the parent's hold the side branch's near where it leaves.
+  // are clear of it, and the parent's hold the side branch's near where it leaves. These
+  // zones hold without masks; with them, junction_zone below replaces them.
   auto local_radius = [](const Branch& b, size_t k) {
     double r = 0;
     for (size_t j = k; j < std::min(b.points.size(), k + 20); ++j) r = std::max(r, b.points[j].radius_mm);
@@ -277,6 +278,10 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
   tbb::parallel_for(size_t{0}, nb, [&](size_t b) {
     remeasure_sections(ct, r.tree.branches[b], p.cross_section, r.psf_sigma_mm, neighbours[b], sections[b]);
   });
+  // With the neighbours' lumens masked, the junction is where they are: the sections
+  // whose rays reach one, and the blur beside them.
+  if (p.mask_neighbours)
+    for (size_t b = 0; b < nb; ++b) junction[b] = junction_zone(r.tree.branches[b], sections[b], p.junction_margin_mm);
   tbb::parallel_for(size_t{0}, nb, [&](size_t b) {
     r.profiles[b] = branch_profile(r.tree.branches[b], std::move(sections[b]), p.mask_neighbours ? 0.0 : excluded[b],
                                    junction[b], p.lesions, r.psf_sigma_mm);

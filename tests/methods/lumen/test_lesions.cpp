@@ -2,6 +2,7 @@
 // on synthetic diameter profiles: no CT, only the cross-sections' areas.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -103,4 +104,47 @@ TEST_CASE("a run at a branch's end is its distal end, unless the branch ends at 
   REQUIRE(lesions.size() == 1);
   CHECK(lesions[0].centre_arc_mm > 26);
   CHECK(lesions[0].degree > 0.45);
+}
+
+TEST_CASE("a junction zone is where a section's rays reach a neighbour's lumen, and its blur beside", "[lumen]") {
+  Profile pr = straight_branch(30, 0.25, [](double) { return 3.0; });
+  const std::vector<uint8_t> none = junction_zone(pr.branch, pr.sections, 0.5);
+  CHECK(std::count(none.begin(), none.end(), 1) == 0);
+  for (size_t k = 0; k < pr.sections.size(); ++k) {
+    const double s = pr.branch.points[k].arc_mm;
+    if (s >= 10 - 1e-9 && s <= 12 + 1e-9) pr.sections[k].masked_share = 0.3;
+  }
+  const std::vector<uint8_t> zone = junction_zone(pr.branch, pr.sections, 0.5);
+  REQUIRE(zone.size() == pr.branch.points.size());
+  for (size_t k = 0; k < zone.size(); ++k) {
+    const double s = pr.branch.points[k].arc_mm;
+    INFO("arc " << s);
+    CHECK(bool(zone[k]) == (s >= 9.5 - 1e-9 && s <= 12.5 + 1e-9));
+  }
+}
+
+TEST_CASE("a short LM with a lesion at its root fits its reference to the healthy sections before the bifurcation",
+          "[lumen]") {
+  // test9_02's LM as the detector sees it: 4.5 mm from the aorta to the bifurcation at
+  // 11 mm, a 50 % narrowing over its first 4 mm, the LCX's lumen reached by the rays of
+  // the sections over 7-11 mm, then the LAD at 3.2 mm. The LCX's radius taken at its start
+  // inside the LM's lumen (~2.3 mm) made a zone of radius + 0.5 mm around its origin at
+  // ~8 mm: the LM's healthy sections from 4.5 mm on did not fit the reference, and the
+  // lesion's flank and the LAD set it.
+  const auto d = [](double s) { return (s < 11 ? 4.5 : 3.2) * (1 - narrowing(s, -0.5, 4.5, 0.5)); };
+  Profile pr = straight_branch(30, 0.25, d);
+  for (size_t k = 0; k < pr.sections.size(); ++k) {
+    const double s = pr.branch.points[k].arc_mm;
+    if (s >= 7 && s <= 11) pr.sections[k].masked_share = 0.3;
+  }
+  const std::vector<uint8_t> zone = junction_zone(pr.branch, pr.sections, 0.5);
+  const BranchProfile bp = branch_profile(pr.branch, pr.sections, 0, zone, params(), 0);
+  const auto lesions = find_lesions(pr.branch, bp, params());
+  REQUIRE(!lesions.empty());
+  CHECK(lesions[0].centre_arc_mm == Approx(2).margin(0.3));
+  // Within 6 %: with 2.5 mm of healthy LM, the lesion's distal flank, narrower by under
+  // healthy_drop, tilts the local linear fit down at its nearest healthy point (4.28 mm).
+  CHECK(lesions[0].reference_diameter_mm == Approx(4.5).margin(0.27));
+  CHECK(lesions[0].degree == Approx(0.5).margin(0.05));
+  CHECK(lesions[0].significant);
 }
