@@ -95,8 +95,8 @@ BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections
   for (size_t k = 0; k < n; ++k)
     if (blurred[k]) area[k] = deblurred[k];
   for (size_t k = 0; k < n; ++k) pr.diameter_mm[k] = 2.0 * std::sqrt(std::max(area[k], 0.0) / M_PI);
-  // The reference is fitted away from junctions, where a side branch's lumen inflates
-  // the cross-section.
+  // The reference is fitted away from junctions (`junction`), where a neighbour's lumen
+  // and its blur reach the cross-section.
   std::vector<uint8_t> fit(n);
   for (size_t k = 0; k < n; ++k) fit[k] = pr.measurable[k] && !(k < junction.size() && junction[k]);
   std::vector<double> ref = running_quantile(pr.diameter_mm, arc, p.reference_window_mm, 0.75, &fit);

@@ -63,15 +63,16 @@ struct Lesion {
 
 // A branch's junction zone: its points within `margin_mm` of a section whose rays run
 // into a neighbouring branch's lumen (masked_share > 0), where a side branch leaves or
-// the branch itself starts inside its parent. Their masked rays leave the section's
-// area short, and the lumen beside them is the neighbour's blur: they do not fit the
-// reference. (A zone of the side branch's radius + margin around its origin, the radius
+// the branch itself starts inside its parent. Their area comes from fewer rays, scaled
+// to the whole circle, and the lumen beside them holds the neighbour's blur: they do
+// not fit the reference. (A zone of the side branch's radius + margin around its origin, the radius
 // taken over the branch's first points inside the parent's lumen, covered 3-6 mm of a
 // short LM's healthy sections where no ray reached the branch: test9_02.)
 std::vector<uint8_t> junction_zone(const Branch& b, const std::vector<CrossSection>& sections, double margin_mm);
 
 // `excluded_start_mm`: the branch's first mm lie inside (or next to) its parent's lumen;
-// `junction`: per point, 1 where a side branch leaves (not used for the reference);
+// `junction`: per point, 1 where it does not fit the reference (junction_zone; without
+// masks, a side branch's radius + margin around where it leaves);
 // `psf_sigma_mm`: the along-arc blur to undo (0: none).
 BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections, double excluded_start_mm,
                              const std::vector<uint8_t>& junction, const LesionParams& p, double psf_sigma_mm);

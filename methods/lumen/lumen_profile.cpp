@@ -230,9 +230,11 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
   }
   const size_t nb = r.tree.branches.size();
   r.profiles.resize(nb);
-  // Junction zones: a side branch's cross-sections hold its parent's lumen until they
-  // are clear of it, and the parent's hold the side branch's near where it leaves. These
-  // zones hold without masks; with them, junction_zone below replaces them.
+  // Without masks (mask_neighbours false) a side branch's cross-sections hold its
+  // parent's lumen until they are clear of it, so its first parent radius + own radius +
+  // disc margin are not measured (`excluded`), and the parent's hold the side branch's
+  // near where it leaves (the junction zone: the side branch's radius + margin around
+  // its origin). With masks, junction_zone below finds the zone from the masked rays.
   auto local_radius = [](const Branch& b, size_t k) {
     double r = 0;
     for (size_t j = k; j < std::min(b.points.size(), k + 20); ++j) r = std::max(r, b.points[j].radius_mm);
@@ -241,7 +243,7 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
   std::vector<std::vector<uint8_t>> junction(nb);
   std::vector<double> excluded(nb, 0.0);
   for (size_t b = 0; b < nb; ++b) junction[b].assign(r.tree.branches[b].points.size(), 0);
-  for (size_t b = 0; b < nb; ++b) {
+  for (size_t b = 0; b < nb && !p.mask_neighbours; ++b) {
     const Branch& br = r.tree.branches[b];
     if (br.parent < 0 || br.points.empty()) continue;
     const Branch& parent = r.tree.branches[br.parent];
@@ -283,8 +285,8 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
   if (p.mask_neighbours)
     for (size_t b = 0; b < nb; ++b) junction[b] = junction_zone(r.tree.branches[b], sections[b], p.junction_margin_mm);
   tbb::parallel_for(size_t{0}, nb, [&](size_t b) {
-    r.profiles[b] = branch_profile(r.tree.branches[b], std::move(sections[b]), p.mask_neighbours ? 0.0 : excluded[b],
-                                   junction[b], p.lesions, r.psf_sigma_mm);
+    r.profiles[b] = branch_profile(r.tree.branches[b], std::move(sections[b]), excluded[b], junction[b], p.lesions,
+                                   r.psf_sigma_mm);
   });
   // A branch of an anchored tree (its root within kAnchorReachMm of a wide structure)
   // whose last point lies within that of a wide structure too ends at an ostium: the tree

@@ -121,23 +121,43 @@ TEST_CASE("a junction zone is where a section's rays reach a neighbour's lumen, 
     INFO("arc " << s);
     CHECK(bool(zone[k]) == (s >= 9.5 - 1e-9 && s <= 12.5 + 1e-9));
   }
+  // At the branch's ends: its first and last sections masked (a side branch's start in
+  // its parent, a branch that ends in another's lumen).
+  Profile ends = straight_branch(10, 0.25, [](double) { return 3.0; });
+  ends.sections.front().masked_share = ends.sections.back().masked_share = 0.2;
+  const std::vector<uint8_t> end_zone = junction_zone(ends.branch, ends.sections, 0.5);
+  for (size_t k = 0; k < end_zone.size(); ++k) {
+    const double s = ends.branch.points[k].arc_mm;
+    INFO("arc " << s);
+    CHECK(bool(end_zone[k]) == (s <= 0.5 + 1e-9 || s >= 9.5 - 1e-9));
+  }
+  CHECK(std::count(end_zone.begin(), end_zone.end(), 1) == 6);
 }
 
 TEST_CASE("a short LM with a lesion at its root fits its reference to the healthy sections before the bifurcation",
           "[lumen]") {
   // test9_02's LM as the detector sees it: 4.5 mm from the aorta to the bifurcation at
   // 11 mm, a 50 % narrowing over its first 4 mm, the LCX's lumen reached by the rays of
-  // the sections over 7-11 mm, then the LAD at 3.2 mm. The LCX's radius taken at its start
-  // inside the LM's lumen (~2.3 mm) made a zone of radius + 0.5 mm around its origin at
-  // ~8 mm: the LM's healthy sections from 4.5 mm on did not fit the reference, and the
-  // lesion's flank and the LAD set it.
-  const auto d = [](double s) { return (s < 11 ? 4.5 : 3.2) * (1 - narrowing(s, -0.5, 4.5, 0.5)); };
+  // the sections over 7-11 mm, which read wide there (5.4 mm, the phantom's flare at the
+  // bifurcation), then the LAD at 3.2 mm. The LCX's radius taken at its start inside the
+  // LM's lumen (~2.3 mm) made a zone of radius + 0.5 mm around its origin at ~8 mm, from
+  // 5.2 mm on: the LM's healthy sections from there did not fit the reference, and the
+  // lesion's flank set it.
+  const auto d = [](double s) {
+    const double healthy = s < 7 ? 4.5 : s <= 11 ? 5.4 : 3.2;
+    return healthy * (1 - narrowing(s, -0.5, 4.5, 0.5));
+  };
   Profile pr = straight_branch(30, 0.25, d);
   for (size_t k = 0; k < pr.sections.size(); ++k) {
     const double s = pr.branch.points[k].arc_mm;
     if (s >= 7 && s <= 11) pr.sections[k].masked_share = 0.3;
   }
   const std::vector<uint8_t> zone = junction_zone(pr.branch, pr.sections, 0.5);
+  for (size_t k = 0; k < zone.size(); ++k) {
+    const double s = pr.branch.points[k].arc_mm;
+    INFO("arc " << s);
+    CHECK(bool(zone[k]) == (s >= 6.5 && s <= 11.5));
+  }
   const BranchProfile bp = branch_profile(pr.branch, pr.sections, 0, zone, params(), 0);
   const auto lesions = find_lesions(pr.branch, bp, params());
   REQUIRE(!lesions.empty());
