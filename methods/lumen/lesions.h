@@ -65,9 +65,10 @@ struct Lesion {
 // into a neighbouring branch's lumen (masked_share > 0), where a side branch leaves or
 // the branch itself starts inside its parent. Their area comes from fewer rays, scaled
 // to the whole circle, and the lumen beside them holds the neighbour's blur: they do
-// not fit the reference. (A zone of the side branch's radius + margin around its origin, the radius
-// taken over the branch's first points inside the parent's lumen, covered 3-6 mm of a
-// short LM's healthy sections where no ray reached the branch: test9_02.)
+// not fit the reference. (A zone of the side branch's radius + margin around its
+// origin, the radius taken over the branch's first points inside the parent's lumen,
+// covered 3-6 mm of a short LM's healthy sections where no ray reached the branch:
+// test9_02.)
 std::vector<uint8_t> junction_zone(const Branch& b, const std::vector<CrossSection>& sections, double margin_mm);
 
 // `excluded_start_mm`: the branch's first mm lie inside (or next to) its parent's lumen;

@@ -243,9 +243,9 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
   std::vector<std::vector<uint8_t>> junction(nb);
   std::vector<double> excluded(nb, 0.0);
   for (size_t b = 0; b < nb; ++b) junction[b].assign(r.tree.branches[b].points.size(), 0);
-  for (size_t b = 0; b < nb && !p.mask_neighbours; ++b) {
+  for (size_t b = 0; b < nb; ++b) {
     const Branch& br = r.tree.branches[b];
-    if (br.parent < 0 || br.points.empty()) continue;
+    if (p.mask_neighbours || br.parent < 0 || br.points.empty()) continue;
     const Branch& parent = r.tree.branches[br.parent];
     const double margin = p.cross_section.disc_margin_mm;
     const double child_r = local_radius(br, 0), parent_r = parent.points[br.parent_point].radius_mm;

@@ -28,7 +28,9 @@ struct LumenProfileParams {
   bool mask_neighbours = true;                 // rays into a parent's or child's lumen are masked
   bool split_junctions = true;                 // a parent's rays: masked only nearer a side branch's centreline than its own axis
   double map_taper = 0;                        // the map's fall from a lesion's centreline to its wall, of the degree
-  double junction_margin_mm = 0;               // this around sections with masked rays: no reference fit (lesions.h junction_zone; without masks: a side branch's radius + this around its origin)
+  // No reference fit within this of a section with masked rays (lesions.h junction_zone;
+  // without masks: within a side branch's radius + this of its origin).
+  double junction_margin_mm = 0;
   std::vector<std::array<double, 3>> seeds_mm;  // keep only trees within 3 mm of one
 
   static LumenProfileParams from(const ParamSet& p);
