@@ -9,6 +9,7 @@
 #include "methods/lumen/blurred_disc.h"
 #include "methods/lumen/intensity_model.h"
 #include "methods/lumen/section_deconvolution.h"
+#include "methods/lumen/volume_deconvolution.h"
 
 namespace stenomap {
 namespace {
@@ -544,6 +545,41 @@ void remeasure_sections(const Volume<float>& ct, const Branch& branch, const Cro
   for (size_t k = 0; k < n; ++k) arc[k] = branch.points[k].arc_mm, radius[k] = branch.points[k].radius_mm;
   const std::vector<double> r_local = running_quantile(radius, arc, 4.0, 0.75);
   const auto on_ct = [&ct](const Vec& x) { return static_cast<double>(sample_linear(ct, x)); };
+  // Calcium sections deblurred in 3D: each run of them gets one region of the CT around
+  // it, deblurred once (volume_deconvolution.h); region[k] is the run's for section k.
+  std::vector<Volume<float>> regions;
+  std::vector<int> region(n, -1);
+  if (p.calcium_deblur_iterations > 0 && p.calcium_deblur_3d) {
+    const Geometry& geo = ct.geometry();
+    const std::array<double, 3> sigma = voxel_psf_sigma_mm(psf_sigma_mm, geo.spacing);
+    const double sigma_max = std::max({sigma[0], sigma[1], sigma[2]});
+    for (size_t k = 0; k < n;) {
+      if (!sections[k].holds_calcium) {
+        ++k;
+        continue;
+      }
+      size_t e = k;
+      while (e + 1 < n && sections[e + 1].holds_calcium) ++e;
+      // Rays reach disc_radius_mm from the lumen's own centre (within r_local of the
+      // centreline point); the region reaches 3 sigmas and a voxel beyond.
+      std::array<int64_t, 3> lo{INT64_MAX, INT64_MAX, INT64_MAX}, hi{INT64_MIN, INT64_MIN, INT64_MIN};
+      double floor_hu = std::numeric_limits<double>::infinity();
+      for (size_t q = k; q <= e; ++q) {
+        const double pad = std::max(r_local[q], 0.5) + sections[q].disc_radius_mm + 3 * sigma_max;
+        const std::array<double, 3> c = geo.to_index(branch.points[q].position_mm);
+        for (int a = 0; a < 3; ++a) {
+          const double d = pad / geo.spacing[a] + 1;
+          lo[a] = std::min(lo[a], static_cast<int64_t>(std::floor(c[a] - d)));
+          hi[a] = std::max(hi[a], static_cast<int64_t>(std::ceil(c[a] + d)));
+        }
+        const CrossSection& cs = sections[q];
+        floor_hu = std::min(floor_hu, cs.background_hu - kMaxSectorDrop * std::max(cs.lumen_hu - cs.background_hu, 1.0));
+      }
+      regions.push_back(deconvolve_region(crop_region(ct, lo, hi), sigma, p.calcium_deblur_iterations, floor_hu));
+      for (size_t q = k; q <= e; ++q) region[q] = static_cast<int>(regions.size()) - 1;
+      k = e + 1;
+    }
+  }
   for (size_t k = 0; k < n; ++k) {
     CrossSection& cs = sections[k];
     const CentrelinePoint& cp = branch.points[k];
@@ -558,19 +594,25 @@ void remeasure_sections(const Volume<float>& ct, const Branch& branch, const Cro
       continue;
     }
     if (p.calcium_deblur_iterations <= 0) continue;
-    // The plane image over the rays' reach and 3 sigmas more, deblurred.
-    SampledDisc g = sample_disc(on_ct, cp, cs.disc_radius_mm + 3 * psf_sigma_mm, p.sample_mm);
-    SectionImage plane;
-    plane.h = g.h, plane.m = g.m, plane.side = g.side;
-    plane.centre_mm = cp.position_mm;
-    basis(cp.tangent, plane.u, plane.w);  // sample_disc's axes
-    plane.values = std::move(g.raw);
-    const double floor_hu = cs.background_hu - kMaxSectorDrop * std::max(cs.lumen_hu - cs.background_hu, 1.0);
-    const SectionImage sharp = deconvolve_section(plane, psf_sigma_mm, p.calcium_deblur_iterations, floor_hu);
-    const auto on_plane = [&sharp](const Vec& x) { return sharp.sample(x); };
     CrossSection again = cs;
     again.area_mm2 = again.calcium_mm2 = again.edge_width_mm = 0;
-    measure_rays(on_plane, on_ct, false, cp, r, p, nearby_lumen(cp, r, p, neighbours), again);
+    if (region[k] >= 0) {
+      const Volume<float>& sharp = regions[static_cast<size_t>(region[k])];
+      const auto on_region = [&sharp](const Vec& x) { return static_cast<double>(sample_linear(sharp, x)); };
+      measure_rays(on_region, on_ct, false, cp, r, p, nearby_lumen(cp, r, p, neighbours), again);
+    } else {
+      // The plane image over the rays' reach and 3 sigmas more, deblurred in 2D.
+      SampledDisc g = sample_disc(on_ct, cp, cs.disc_radius_mm + 3 * psf_sigma_mm, p.sample_mm);
+      SectionImage plane;
+      plane.h = g.h, plane.m = g.m, plane.side = g.side;
+      plane.centre_mm = cp.position_mm;
+      basis(cp.tangent, plane.u, plane.w);  // sample_disc's axes
+      plane.values = std::move(g.raw);
+      const double floor_hu = cs.background_hu - kMaxSectorDrop * std::max(cs.lumen_hu - cs.background_hu, 1.0);
+      const SectionImage sharp = deconvolve_section(plane, psf_sigma_mm, p.calcium_deblur_iterations, floor_hu);
+      const auto on_plane = [&sharp](const Vec& x) { return sharp.sample(x); };
+      measure_rays(on_plane, on_ct, false, cp, r, p, nearby_lumen(cp, r, p, neighbours), again);
+    }
     again.holds_calcium = true;  // the sharpened calcium may fall below C at a ray's sampling; the section is one
     cs = again;
   }

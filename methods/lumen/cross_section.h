@@ -49,12 +49,16 @@
 // lowest point in the fat beyond it, where the plaque between would count as lumen at
 // (P - b) / (L - b); the half level ends the ray nearer the lumen's own edge. A ray that
 // starts below the half level (a lumen narrower than the blur) still integrates out to b.
-// Pass 3, calcium sections, with the scan's PSF sigma s: the plane of every
-// section holding calcium, sampled every sample_mm to 3 s beyond the rays' reach, is
-// deblurred by Richardson-Lucy (calcium_deblur_iterations steps;
-// section_deconvolution.h). The rays' ends (and their origin) are found on the
-// deblurred plane, where the calcium no longer spreads over the lumen; the integral
-// above runs over the CT's own samples up to them.
+// Pass 3, calcium sections, with the scan's PSF sigma s: the CT around every run of
+// consecutive sections holding calcium (a box reaching each section's rays from any
+// origin within r_local, and 3 s beyond) is deblurred in 3D by Richardson-Lucy
+// (calcium_deblur_iterations steps, per axis the voxels' own sigma;
+// volume_deconvolution.h), when calcium_deblur_3d; else each section's plane, sampled
+// every sample_mm to 3 s beyond the rays' reach, is deblurred in 2D
+// (section_deconvolution.h), which leaves the blur along the vessel: a short stenosis's
+// throat filled from its wider neighbours and from the calcium beyond it. The rays' ends
+// (and their origin) are found on the deblurred CT or plane, where the calcium no longer
+// spreads over the lumen; the integral above runs over the CT's own samples up to them.
 // The edge width, for the scan's PSF (arc_deconvolution.h): per ray that ends at an edge
 // and starts at >= 0.9 of the lumen level, the distance from the first fall of
 // (S - b) / (L - b) below 0.75 to the next below 0.25; the section's median.
@@ -72,6 +76,7 @@ struct CrossSectionParams {
   bool calcium_recentre = false;  // a section holding calcium casts its rays from the lumen's own centre
   int calcium_deblur_iterations = 0;  // Richardson-Lucy steps on a calcium section's plane (0: not deblurred)
   bool lumen_level_without_calcium = false;  // L(s) from the sections that hold no calcium
+  bool calcium_deblur_3d = false;  // pass 3: the CT around each run of calcium sections deblurred in 3D, not each plane in 2D
   bool local_half_edge = false;  // pass 3, sections without calcium: edge rays end at (L + b) / 2, the PSF's tail added
 };
 
@@ -106,9 +111,10 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
                                                  const std::vector<NeighbourLumen>& neighbours = {});
 
 // Pass 3, once the scan's PSF sigma is known (arc_deconvolution.h); the levels stay:
-// - every section that holds calcium is measured again, its rays cast in the plane image
-//   deblurred in 2D by Richardson-Lucy with that sigma (section_deconvolution.h), when
-//   calcium_deblur_iterations > 0;
+// - every section that holds calcium is measured again, its rays cast in the CT around
+//   its run of calcium sections deblurred in 3D by Richardson-Lucy with that sigma
+//   (volume_deconvolution.h; calcium_deblur_3d), or in its plane image deblurred in 2D
+//   (section_deconvolution.h), when calcium_deblur_iterations > 0;
 // - every other section is measured again with the local half edge, when local_half_edge.
 void remeasure_sections(const Volume<float>& ct, const Branch& branch, const CrossSectionParams& p, double psf_sigma_mm,
                         const std::vector<NeighbourLumen>& neighbours, std::vector<CrossSection>& sections);

@@ -137,7 +137,7 @@ LumenProfileParams LumenProfileParams::from(const ParamSet& s) {
                      s.get_float("bright_factor"),
                      static_cast<int>(s.get_int("rays")),              s.get_bool("calcium_recentre"),
                      static_cast<int>(s.get_int("calcium_deblur_iterations")), s.get_bool("lumen_level_without_calcium"),
-                     s.get_bool("local_half_edge")};
+                     s.get_bool("calcium_deblur_3d"),                   s.get_bool("local_half_edge")};
   p.lesions = {s.get_float("reference_window_mm"), s.get_float("healthy_drop"), s.get_float("degree_smooth_mm"),
                s.get_float("run_threshold"),       s.get_float("merge_gap_mm"), s.get_float("min_degree"),
                s.get_float("end_margin_mm"),       s.get_float("T_constrict"),  s.get_float("max_masked_share"),
@@ -185,6 +185,7 @@ ParamSchema lumen_profile_params() {
       int_param("rays", 48, 8, 360, "", "rays per cross-section"),
       int_param("calcium_deblur_iterations", 10, 0, 500, "", "Richardson-Lucy steps deblurring a calcium section's plane image with the scan's PSF before its rays are cast (0: not deblurred)"),
       bool_param("lumen_level_without_calcium", true, "the lumen level along a branch from its cross-sections that hold no calcium (a calcified stenosis's core is raised by the calcium's blur)"),
+      bool_param("calcium_deblur_3d", true, "the CT around each run of cross-sections holding calcium is deblurred in 3D (Richardson-Lucy, calcium_deblur_iterations steps, the PSF per axis), so the rays' ends are found where neither the calcium's blur nor the wider neighbouring sections' fill the lumen (else each section's plane image is deblurred in 2D, which leaves the blur along the vessel)"),
       bool_param("local_half_edge", true, "once the scan's PSF is known, the sections without calcium are measured again: a ray that ends at an edge and starts above the half level between blood and its own background ends where it first falls below it, and the tail of a disc blurred by the PSF is added beyond (else at the background's lowest point within edge_margin_mm, which lies in the fat beyond a plaque thinner than that, and the plaque between counts in part as lumen)"),
       bool_param("calcium_recentre", true, "a cross-section holding calcium casts its rays from the lumen's own centre (the sample deepest inside the blood-level band), not from the centreline point"),
       float_param("bright_factor", 0.1, 0.02, 2, "", "smoothed samples above lumen + factor (lumen - background) are calcium blooming or another bright structure, not lumen"),
