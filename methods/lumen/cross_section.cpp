@@ -214,6 +214,15 @@ struct NearbyLumen {
 // sections spans >= 1.25 mm; 7 of the 8 runs of 1-2 sections lay > 6 mm from any lesion).
 constexpr double kMinCalciumRunMm = 0.75;
 
+// A calcium run's region for the 3D deblur (volume_deconvolution.h) reaches this many of
+// the rays' PSF sigmas beyond the rays: Richardson-Lucy blurs twice a step, so a border's
+// replicated values travel inward beyond one kernel's 3 sigmas
+// (test_volume_deconvolution.cpp: 3 sigmas inside a crop's border its deblurred values
+// are up to 0.19 HU off the whole volume's, 5 sigmas inside 0.02 HU). A longer run is
+// split into regions of at most kMaxRegionArcMm of arc.
+constexpr double kRegionMarginSigmas = 5.0;
+constexpr double kMaxRegionArcMm = 6.0;
+
 // The lumen's own centre in a section holding calcium (cross_section.h): on a grid of
 // kOriginStepMm over the disc of radius r_loc, smoothed 3 x 3, the sample that lies
 // deepest inside the blood-level band, maximising min(distance to a sample >= bright_hu,
@@ -552,27 +561,30 @@ void remeasure_sections(const Volume<float>& ct, const Branch& branch, const Cro
   if (p.calcium_deblur_iterations > 0 && p.calcium_deblur_3d) {
     const Geometry& geo = ct.geometry();
     const std::array<double, 3> sigma = voxel_psf_sigma_mm(psf_sigma_mm, geo.spacing);
-    const double sigma_max = std::max({sigma[0], sigma[1], sigma[2]});
     for (size_t k = 0; k < n;) {
       if (!sections[k].holds_calcium) {
         ++k;
         continue;
       }
+      // One region per run, or per kMaxRegionArcMm of a longer one (a long run along a
+      // diagonal would make one box of millions of voxels).
       size_t e = k;
-      while (e + 1 < n && sections[e + 1].holds_calcium) ++e;
-      // Rays reach disc_radius_mm from the lumen's own centre (within r_local of the
-      // centreline point); the region reaches 3 sigmas and a voxel beyond.
-      std::array<int64_t, 3> lo{INT64_MAX, INT64_MAX, INT64_MAX}, hi{INT64_MIN, INT64_MIN, INT64_MIN};
+      while (e + 1 < n && sections[e + 1].holds_calcium && arc[e + 1] - arc[k] <= kMaxRegionArcMm) ++e;
+      // Rays reach disc_radius_mm (and a sample) from the lumen's own centre, within
+      // r_local of the centreline point; the region reaches kRegionMarginSigmas beyond.
+      std::array<int64_t, 3> lo{}, hi{};
+      lo.fill(std::numeric_limits<int64_t>::max());
+      hi.fill(std::numeric_limits<int64_t>::min());
       double floor_hu = std::numeric_limits<double>::infinity();
       for (size_t q = k; q <= e; ++q) {
-        const double pad = std::max(r_local[q], 0.5) + sections[q].disc_radius_mm + 3 * sigma_max;
+        const CrossSection& cs = sections[q];
+        const double pad = std::max(r_local[q], 0.5) + cs.disc_radius_mm + p.sample_mm + kRegionMarginSigmas * psf_sigma_mm;
         const std::array<double, 3> c = geo.to_index(branch.points[q].position_mm);
         for (int a = 0; a < 3; ++a) {
-          const double d = pad / geo.spacing[a] + 1;
+          const double d = pad / geo.spacing[a] + 1;  // and the trilinear footprint
           lo[a] = std::min(lo[a], static_cast<int64_t>(std::floor(c[a] - d)));
           hi[a] = std::max(hi[a], static_cast<int64_t>(std::ceil(c[a] + d)));
         }
-        const CrossSection& cs = sections[q];
         floor_hu = std::min(floor_hu, cs.background_hu - kMaxSectorDrop * std::max(cs.lumen_hu - cs.background_hu, 1.0));
       }
       regions.push_back(deconvolve_region(crop_region(ct, lo, hi), sigma, p.calcium_deblur_iterations, floor_hu));

@@ -51,8 +51,9 @@
 // starts below the half level (a lumen narrower than the blur) still integrates out to b.
 // Pass 3, calcium sections, with the scan's PSF sigma s: the CT around every run of
 // consecutive sections holding calcium (a box reaching each section's rays from any
-// origin within r_local, and 3 s beyond) is deblurred in 3D by Richardson-Lucy
-// (calcium_deblur_iterations steps, per axis the voxels' own sigma;
+// origin within r_local, and 5 s beyond; a run longer than 6 mm in boxes of up to 6 mm
+// of arc) is deblurred in 3D by Richardson-Lucy (calcium_deblur_iterations steps, per
+// axis the voxels' own sigma sqrt(s^2 - h^2 / 6), at least s / 2;
 // volume_deconvolution.h), when calcium_deblur_3d; else each section's plane, sampled
 // every sample_mm to 3 s beyond the rays' reach, is deblurred in 2D
 // (section_deconvolution.h), which leaves the blur along the vessel: a short stenosis's

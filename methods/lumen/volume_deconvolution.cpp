@@ -35,16 +35,14 @@ std::array<double, 3> voxel_psf_sigma_mm(double ray_sigma_mm, const std::array<d
 
 Volume<float> deconvolve_region(const Volume<float>& blurred, const std::array<double, 3>& sigma_mm, int iterations,
                                 double floor_hu) {
-  Volume<float> x = blurred.clone();
-  if (iterations <= 0 || blurred.empty()) return x;
+  if (iterations <= 0 || blurred.empty()) return blurred.clone();
   std::array<std::vector<float>, 3> kernels;
   for (int a = 0; a < 3; ++a) kernels[a] = gaussian_kernel(sigma_mm[a] / blurred.geometry().spacing[a]);
   constexpr float kTiny = 1e-6f;
   const size_t n = blurred.voxels();
-  Volume<float> y = blurred.clone();
+  Volume<float> y(blurred.geometry()), x(blurred.geometry()), ratio(blurred.geometry());
   for (size_t q = 0; q < n; ++q) y[q] = std::max(static_cast<float>(blurred[q] - floor_hu), kTiny);
   std::copy(y.begin(), y.end(), x.begin());
-  Volume<float> ratio(blurred.geometry());
   for (int it = 0; it < iterations; ++it) {
     std::copy(x.begin(), x.end(), ratio.begin());
     separable_convolve(ratio, kernels);                                          // G * x

@@ -3,9 +3,9 @@
 //
 // A calcified stenosis is blurred across the vessel and along it: its narrowest section
 // is filled from its wider neighbours as well as from the calcium beside it (a 4 mm
-// cosine-shaped 50 % stenosis of a 4.6 mm vessel, blurred along its axis by a 0.4 mm
-// Gaussian, holds 4.9 mm^2 at its throat for 4.05). A plane image deblurred in 2D
-// undoes only the first. The region's voxels v are (to the extent the PSF is Gaussian)
+// cosine-shaped 50 % stenosis of a 4.6 mm vessel, its area profile blurred along the
+// axis by a 0.4 mm Gaussian, holds 4.99 mm^2 at its throat for 4.15: 2.52 mm for 2.3).
+// A plane image deblurred in 2D undoes only the blur across the vessel. The region's voxels v are (to the extent the PSF is Gaussian)
 // the true CT blurred by G_s, per axis a Gaussian of sigma
 //   s_a = sqrt(s^2 - h_a^2 / 6),  at least s / 2,
 // where s is the scan's PSF sigma measured on trilinearly interpolated rays and h_a the
@@ -13,8 +13,10 @@
 // h^2 / 6: the voxels themselves hold less blur than the rays show).
 // Richardson-Lucy undoes it on the shifted voxels y = v - floor (> 0, flux-preserving):
 //   x_{i+1} = x_i . (G * (y / (G * x_i))),   x_0 = y,
-// over `iterations` steps; the result is x + floor. The region reaches beyond the part
-// that is sampled by at least 3 s_a, so its replicated borders do not matter there.
+// over `iterations` steps; the result is x + floor. Borders are replicated, so the
+// flux sum(x - floor) = sum(y - floor) holds away from them; the caller's region reaches
+// far enough beyond the part it samples (cross_section.cpp: 5 s) that they do not matter
+// there.
 #include <array>
 #include <cstdint>
 

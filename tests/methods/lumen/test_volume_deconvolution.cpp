@@ -19,18 +19,27 @@ using stenomap::test::straight_scene;
 
 namespace {
 
-// A ball of radius r (400 HU) in -100 HU, on a 0.3 x 0.3 x 0.4 mm grid.
-Volume<float> ball(double r) {
+// A ball of radius r (400 HU) in -100 HU on a 0.3 x 0.3 x 0.4 mm grid, each voxel the
+// mean of 4^3 sub-samples (its partial volume); `direction` the grid's axes.
+Volume<float> ball(double r, const std::array<double, 9>& direction = {1, 0, 0, 0, 1, 0, 0, 0, 1}) {
   Geometry g;
   g.size = {31, 31, 25};
   g.spacing = {0.3, 0.3, 0.4};
-  g.origin = {-4.5, -4.5, -4.8};
+  g.direction = direction;
+  g.origin = {0, 0, 0};
+  g.origin = g.to_physical({-15, -12, -12});  // the ball's centre at index (15, 12, 12)
   Volume<float> v(g, -100.0f);
   for (int64_t z = 0; z < g.size[2]; ++z)
     for (int64_t y = 0; y < g.size[1]; ++y)
       for (int64_t x = 0; x < g.size[0]; ++x) {
-        const auto p = g.to_physical({double(x), double(y), double(z)});
-        if (std::hypot(p[0], p[1], p[2]) < r) v(x, y, z) = 400.0f;
+        int inside = 0;
+        for (int c = 0; c < 4; ++c)
+          for (int b = 0; b < 4; ++b)
+            for (int a = 0; a < 4; ++a) {
+              const auto p = g.to_physical({x + (a + 0.5) / 4 - 0.5, y + (b + 0.5) / 4 - 0.5, z + (c + 0.5) / 4 - 0.5});
+              inside += std::hypot(p[0], p[1], p[2]) < r;
+            }
+        v(x, y, z) = static_cast<float>(-100.0 + 500.0 * inside / 64);
       }
   return v;
 }
@@ -52,14 +61,18 @@ double diameter(const CrossSection& cs) { return 2 * std::sqrt(cs.area_mm2 / std
 }  // namespace
 
 TEST_CASE("a cropped region keeps its voxels and their physical frame", "[lumen][deconvolution]") {
-  Volume<float> v = ball(2.0);
-  for (size_t q = 0; q < v.voxels(); ++q) v[q] += static_cast<float>(q % 7);  // every voxel its own
-  const Volume<float> c = crop_region(v, {4, 5, 6}, {20, 18, 40});            // the last index clamped
-  REQUIRE(c.geometry().size == std::array<int64_t, 3>{17, 14, 19});
-  CHECK(c(0, 0, 0) == v(4, 5, 6));
-  CHECK(c(16, 13, 18) == v(20, 18, 24));
-  for (const std::array<double, 3> p : {std::array<double, 3>{0.1, -0.2, 0.3}, std::array<double, 3>{-2.05, 0.7, 1.9}})
-    CHECK(sample_linear(c, p) == Approx(sample_linear(v, p)));
+  // The identity frame, and LPS axes with y and z flipped.
+  for (const std::array<double, 9> dir : {std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1},
+                                          std::array<double, 9>{1, 0, 0, 0, -1, 0, 0, 0, -1}}) {
+    Volume<float> v = ball(2.0, dir);
+    for (size_t q = 0; q < v.voxels(); ++q) v[q] += static_cast<float>(q % 7);  // every voxel its own
+    const Volume<float> c = crop_region(v, {4, 5, 6}, {20, 18, 40});            // the last index clamped
+    REQUIRE(c.geometry().size == std::array<int64_t, 3>{17, 14, 19});
+    CHECK(c(0, 0, 0) == v(4, 5, 6));
+    CHECK(c(16, 13, 18) == v(20, 18, 24));
+    for (const std::array<double, 3> p : {std::array<double, 3>{0.1, -0.2, 0.3}, std::array<double, 3>{-2.05, 0.7, 1.9}})
+      CHECK(sample_linear(c, p) == Approx(sample_linear(v, p)));
+  }
 }
 
 TEST_CASE("the voxels' own PSF: the rays' sigma less linear interpolation's variance h^2 / 6", "[lumen][deconvolution]") {
@@ -70,33 +83,72 @@ TEST_CASE("the voxels' own PSF: the rays' sigma less linear interpolation's vari
 }
 
 TEST_CASE("Richardson-Lucy in 3D: closer to the ball than its blur, flux kept, a flat region unchanged", "[lumen][deconvolution]") {
-  const Volume<float> truth = ball(1.0);
-  Volume<float> blurred = truth.clone();
-  gaussian_blur(blurred, 0.4);
-  const std::array<double, 3> sigma{0.4, 0.4, 0.4};
+  const double s = 0.4;
+  const std::array<double, 3> sigma{s, s, s};
   const double floor_hu = -400;
-  double previous = l1_distance(blurred, truth);
-  for (int iterations : {5, 10, 40}) {
-    CAPTURE(iterations);
-    const Volume<float> sharp = deconvolve_region(blurred, sigma, iterations, floor_hu);
-    const double err = l1_distance(sharp, truth);
-    CHECK(err < previous);  // each more step goes on towards the ball
-    previous = err;
-    CHECK(flux(sharp, floor_hu) == Approx(flux(blurred, floor_hu)).epsilon(2e-3));
+  {
+    const Volume<float> truth = ball(1.0);
+    Volume<float> blurred = truth.clone();
+    gaussian_blur(blurred, s);
+    const double ball_flux = flux(truth, -100);
+    double previous = l1_distance(blurred, truth);
+    for (int iterations : {5, 10, 40}) {
+      CAPTURE(iterations);
+      const Volume<float> sharp = deconvolve_region(blurred, sigma, iterations, floor_hu);
+      const double err = l1_distance(sharp, truth);
+      CHECK(err < previous);  // each more step goes on towards the ball
+      previous = err;
+      // The flux over the background, against the ball's own: kept.
+      CHECK(flux(sharp, -100) == Approx(flux(blurred, -100)).margin(1e-3 * ball_flux));
+    }
   }
-  // The centre of a ball of radius R blurred by s reads, from the chi distribution with
-  // three degrees of freedom, -100 + 500 (erf(R / (s sqrt 2)) - sqrt(2 / pi) (R / s)
-  // exp(-R^2 / 2 s^2)): 133 HU for R = 1 mm, s = 0.4 mm, on a grid that samples the ball
-  // coarsely. Ten steps give back most of the lost contrast.
-  const double u = 1.0 / 0.4;
+  // The centre of a ball of radius R blurred by an isotropic Gaussian of sigma t reads,
+  // from the chi distribution with three degrees of freedom,
+  //   -100 + 500 (erf(u / sqrt 2) - sqrt(2 / pi) u exp(-u^2 / 2)),  u = R / t;
+  // here t^2 = s^2 + (the voxels' own box, h^2 / 12 per axis, averaged): for R = 0.6 mm
+  // 128 HU, 272 of its 500 lost. Ten steps give back most of the loss without
+  // overshooting the ball's 400.
+  const double R = 0.6;
+  Volume<float> blurred = ball(R);
+  gaussian_blur(blurred, s);
+  const double t = std::sqrt(s * s + (0.09 + 0.09 + 0.16) / 3 / 12), u = R / t;
   const double centre = -100 + 500 * (std::erf(u / std::sqrt(2.0)) - std::sqrt(2 / std::numbers::pi) * u * std::exp(-u * u / 2));
-  CHECK(sample_linear(blurred, {0, 0, 0}) == Approx(centre).margin(25));
-  CHECK(sample_linear(deconvolve_region(blurred, sigma, 10, floor_hu), {0, 0, 0}) > sample_linear(blurred, {0, 0, 0}) + 80);
+  const float at_blurred = sample_linear(blurred, {0, 0, 0});
+  const float at_sharp = sample_linear(deconvolve_region(blurred, sigma, 10, floor_hu), {0, 0, 0});
+  CAPTURE(centre, at_blurred, at_sharp);
+  CHECK(at_blurred == Approx(centre).margin(3));
+  CHECK(400 - at_sharp < 0.5 * (400 - at_blurred));
+  CHECK(at_sharp < 420);
   Volume<float> flat = ball(0);
   for (float& v : flat) v = 250;
   for (float v : deconvolve_region(flat, sigma, 10, floor_hu)) CHECK(v == Approx(250).margin(1e-3));
-  const Volume<float> none = deconvolve_region(blurred, sigma, 0, floor_hu);
-  CHECK(l1_distance(none, blurred) == 0);
+  CHECK(l1_distance(deconvolve_region(blurred, sigma, 0, floor_hu), blurred) == 0);
+}
+
+TEST_CASE("a region cropped 5 sigmas beyond the part sampled deblurs there as the whole volume does", "[lumen][deconvolution]") {
+  // cross_section.cpp's kRegionMarginSigmas: Richardson-Lucy's ten steps carry the crop's
+  // replicated border inward beyond one kernel's 3 sigmas (when written: up to 0.19 HU
+  // off at 3 sigmas, 0.02 HU at 5).
+  const double s = 0.4;
+  Volume<float> blurred = ball(1.2);
+  gaussian_blur(blurred, s);
+  const std::array<double, 3> sigma{s, s, s};
+  const Volume<float> whole = deconvolve_region(blurred, sigma, 10, -400);
+  // The part sampled: the ball and 0.3 mm around it, index 15 +- 5 in x and y, 12 +- 4 in z.
+  auto largest_difference = [&](double margin_sigmas) {
+    const int mx = static_cast<int>(std::ceil(margin_sigmas * s / 0.3)), mz = static_cast<int>(std::ceil(margin_sigmas * s / 0.4));
+    const Volume<float> part = deconvolve_region(crop_region(blurred, {10 - mx, 10 - mx, 8 - mz}, {20 + mx, 20 + mx, 16 + mz}), sigma, 10, -400);
+    double d = 0;
+    for (int64_t z = 8; z <= 16; ++z)
+      for (int64_t y = 10; y <= 20; ++y)
+        for (int64_t x = 10; x <= 20; ++x)
+          d = std::max(d, double(std::abs(part(x - 10 + mx, y - 10 + mx, z - 8 + mz) - whole(x, y, z))));
+    return d;
+  };
+  const double at3 = largest_difference(3), at5 = largest_difference(5);
+  CAPTURE(at3, at5);
+  CHECK(at5 < 0.1);
+  CHECK(at3 > at5);
 }
 
 TEST_CASE("short calcified stenoses: deblurred in 3D, their throats read closer than deblurred plane by plane", "[lumen][section]") {
@@ -156,7 +208,7 @@ TEST_CASE("short calcified stenoses: deblurred in 3D, their throats read closer 
   CHECK(rms3 < 0.25);
 }
 
-TEST_CASE("without Richardson-Lucy steps the 3D pass changes no calcium section", "[lumen][section]") {
+TEST_CASE("the 3D pass measures a calcium section on the deblurred CT, and without steps not at all", "[lumen][section]") {
   auto p = LumenProfileParams::from(Registry::instance().resolve(PluginKind::Measure, "lumen_profile", {})).cross_section;
   auto ct = straight_scene(0.35, [&](double x, double y, double z) {
     const double d = std::hypot(y, z);
@@ -168,13 +220,17 @@ TEST_CASE("without Richardson-Lucy steps the 3D pass changes no calcium section"
   const auto measured = measure_cross_sections(ct, b, p);
   const size_t mid = measured.size() / 2;
   REQUIRE(measured[mid].holds_calcium);
+  auto in_3d = measured, in_2d = measured;
+  p.calcium_deblur_3d = true;
+  remeasure_sections(ct, b, p, 0.4, {}, in_3d);
+  p.calcium_deblur_3d = false;
+  remeasure_sections(ct, b, p, 0.4, {}, in_2d);
+  CHECK(in_3d[mid].area_mm2 != measured[mid].area_mm2);
+  CHECK(in_3d[mid].area_mm2 != in_2d[mid].area_mm2);
+  CHECK(in_3d[mid].holds_calcium);
   p.calcium_deblur_iterations = 0;
   p.calcium_deblur_3d = true;
   auto unchanged = measured;
   remeasure_sections(ct, b, p, 0.4, {}, unchanged);
   CHECK(unchanged[mid].area_mm2 == measured[mid].area_mm2);
-  p.calcium_deblur_iterations = 10;
-  auto changed = measured;
-  remeasure_sections(ct, b, p, 0.4, {}, changed);
-  CHECK(changed[mid].area_mm2 != measured[mid].area_mm2);
 }
