@@ -258,6 +258,12 @@ Vec physical(const Geometry& g, size_t i) {
   return g.to_physical({double(i % nx), double((i / nx) % ny), double(i / (nx * ny))});
 }
 
+// Ends of two bright trees with plaque between them are bridged when they point past
+// each other by up to this (degrees; 45, or 70 below 3 mm, otherwise). Found on test9_03
+// (seed 8): a 90 % RCA stenosis over 6 mm at a bend left ends 63 and 73 degrees off a
+// 3.5 mm gap.
+constexpr double kPlaqueBridgeMaxDeg = 75.0;
+
 // An end of a traced tree and the direction it points out of its component.
 struct End {
   size_t component;
@@ -410,6 +416,41 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
   Volume<float> depth = distance_to_background_mm(lumen);
   std::vector<Traced> traced = trace_all(lumen, depth, to_wide, p);
 
+  // A stenosed gap (at an ostium, or where a vessel bends) holds plaque and what is left of
+  // the lumen; a gap through fat joins two vessels that only come near (the LAD's tip and the RCA's course). Along
+  // the straight bridge's points outside the mask, the brightest CT outside the mask
+  // within 1 mm of each (the vessel's own path bends away from the chord); their median.
+  auto gap_level_hu = [&](const Vec& a, const Vec& b) {
+    std::vector<float> peak;
+    const double l = norm(sub(b, a)), step = 0.5 * std::min({g.spacing[0], g.spacing[1], g.spacing[2]});
+    int64_t reach[3];
+    for (int k = 0; k < 3; ++k) reach[k] = std::max<int64_t>(1, std::llround(1.0 / g.spacing[k]));
+    for (double t = 0; l > 0 && t <= l; t += step) {
+      const auto ix = g.to_index({a[0] + (b[0] - a[0]) * t / l, a[1] + (b[1] - a[1]) * t / l, a[2] + (b[2] - a[2]) * t / l});
+      const int64_t x = std::llround(ix[0]), y = std::llround(ix[1]), z = std::llround(ix[2]);
+      if (!lumen_in.inside(x, y, z) || lumen_in(x, y, z)) continue;  // the gap only
+      float best = -std::numeric_limits<float>::infinity();
+      for (int64_t Z = z - reach[2]; Z <= z + reach[2]; ++Z)
+        for (int64_t Y = y - reach[1]; Y <= y + reach[1]; ++Y)
+          for (int64_t X = x - reach[0]; X <= x + reach[0]; ++X)
+            if (ct->inside(X, Y, Z) && !lumen_in(X, Y, Z)) best = std::max(best, (*ct)(X, Y, Z));
+      if (std::isfinite(best)) peak.push_back(best);
+    }
+    if (peak.empty()) return -std::numeric_limits<double>::infinity();
+    std::nth_element(peak.begin(), peak.begin() + peak.size() / 2, peak.end());
+    return double(peak[peak.size() / 2]);
+  };
+  // Noise in the myocardium of a low-contrast scan leaves fragments just above the
+  // lumen threshold; a vessel cut off at its origin is bright along its centre.
+  std::vector<uint8_t> bright(traced.size(), 0);
+  for (size_t ci = 0; ct && ci < traced.size(); ++ci) {
+    std::vector<float> hu;
+    for (const RawBranch& rb : traced[ci].branches)
+      for (int32_t v : rb.path) hu.push_back((*ct)[traced[ci].voxels[v]]);
+    if (hu.empty()) continue;
+    std::nth_element(hu.begin(), hu.begin() + hu.size() / 2, hu.end());
+    bright[ci] = hu[hu.size() / 2] >= p.side_bridge_min_hu;
+  }
   // Bridges between the ends of different components that point at each other.
   std::vector<End> ends;
   for (size_t ci = 0; ci < traced.size(); ++ci) {
@@ -422,6 +463,7 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
   };
   std::vector<Candidate> candidates;
   const double cos_max = std::cos(45.0 * M_PI / 180.0), cos_short = std::cos(70.0 * M_PI / 180.0);
+  const double cos_plaque = std::cos(kPlaqueBridgeMaxDeg * M_PI / 180.0);
   for (size_t i = 0; i < ends.size(); ++i)
     for (size_t j = i + 1; j < ends.size(); ++j) {
       if (ends[i].component == ends[j].component) continue;
@@ -432,7 +474,14 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
       const double ci = dot(ends[i].out, u), cj = -dot(ends[j].out, u);
       // Short gaps tolerate more bend: the direction of a ragged end is poorly defined.
       const double need = l < 3.0 ? cos_short : cos_max;
-      if (ci < need || cj < need) continue;
+      // A vessel that bends at its stenosis or occlusion: ends that point past each other
+      // by up to kPlaqueBridgeMaxDeg, when both trees are bright along their centrelines
+      // and the gap between holds plaque, not fat (as for side bridges).
+      if (ci < need || cj < need) {
+        if (!ct || ci < cos_plaque || cj < cos_plaque) continue;
+        if (!bright[ends[i].component] || !bright[ends[j].component]) continue;
+        if (gap_level_hu(ends[i].at, ends[j].at) < p.side_bridge_gap_min_hu) continue;
+      }
       candidates.push_back({l * (3.0 - ci - cj), i, j});
     }
   std::sort(candidates.begin(), candidates.end(), [](const auto& x, const auto& y) { return x.score < y.score; });
@@ -465,17 +514,6 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
     for (size_t ci = 0; ci < traced.size(); ++ci) {
       set_size[find(ci)] += traced[ci].voxels.size();
       if (traced[ci].anchored) set_anchored[find(ci)] = 1;
-    }
-    // Noise in the myocardium of a low-contrast scan leaves fragments just above the
-    // lumen threshold; a vessel cut off at its origin is bright along its centre.
-    std::vector<uint8_t> bright(traced.size(), 0);
-    for (size_t ci = 0; ct && ci < traced.size(); ++ci) {
-      std::vector<float> hu;
-      for (const RawBranch& rb : traced[ci].branches)
-        for (int32_t v : rb.path) hu.push_back((*ct)[traced[ci].voxels[v]]);
-      if (hu.empty()) continue;
-      std::nth_element(hu.begin(), hu.begin() + hu.size() / 2, hu.end());
-      bright[ci] = hu[hu.size() / 2] >= p.side_bridge_min_hu;
     }
     struct Side {
       double score;
@@ -513,30 +551,6 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
     std::sort(sides.begin(), sides.end(), [](const auto& x, const auto& y) { return x.score < y.score; });
     std::vector<size_t> pre_side(traced.size());
     for (size_t ci = 0; ci < traced.size(); ++ci) pre_side[ci] = find(ci);
-    // A stenosed ostium's gap holds plaque and what is left of the lumen; a gap through fat
-    // joins two vessels that only come near (the LAD's tip and the RCA's course). Along
-    // the straight bridge's points outside the mask, the brightest CT outside the mask
-    // within 1 mm of each (the vessel's own path bends away from the chord); their median.
-    auto gap_level_hu = [&](const Vec& a, const Vec& b) {
-      std::vector<float> peak;
-      const double l = norm(sub(b, a)), step = 0.5 * std::min({g.spacing[0], g.spacing[1], g.spacing[2]});
-      int64_t reach[3];
-      for (int k = 0; k < 3; ++k) reach[k] = std::max<int64_t>(1, std::llround(1.0 / g.spacing[k]));
-      for (double t = 0; l > 0 && t <= l; t += step) {
-        const auto ix = g.to_index({a[0] + (b[0] - a[0]) * t / l, a[1] + (b[1] - a[1]) * t / l, a[2] + (b[2] - a[2]) * t / l});
-        const int64_t x = std::llround(ix[0]), y = std::llround(ix[1]), z = std::llround(ix[2]);
-        if (!lumen_in.inside(x, y, z) || lumen_in(x, y, z)) continue;  // the gap only
-        float best = -std::numeric_limits<float>::infinity();
-        for (int64_t Z = z - reach[2]; Z <= z + reach[2]; ++Z)
-          for (int64_t Y = y - reach[1]; Y <= y + reach[1]; ++Y)
-            for (int64_t X = x - reach[0]; X <= x + reach[0]; ++X)
-              if (ct->inside(X, Y, Z) && !lumen_in(X, Y, Z)) best = std::max(best, (*ct)(X, Y, Z));
-        if (std::isfinite(best)) peak.push_back(best);
-      }
-      if (peak.empty()) return -std::numeric_limits<double>::infinity();
-      std::nth_element(peak.begin(), peak.begin() + peak.size() / 2, peak.end());
-      return double(peak[peak.size() / 2]);
-    };
     for (const Side& sd : sides) {
       const size_t child = pre_side[ends[sd.end].component];
       if (child_done[child]) continue;

@@ -14,7 +14,10 @@
 // Gaps: a severe stenosis or an occlusion cuts the mask in two. An end of one
 // component is bridged to an end of another when they lie within max_gap_mm and both
 // ends point at each other within 45 degrees (70 below 3 mm, where a ragged end's
-// direction is poorly defined); with the CT, a bridge runs along the cheapest path through
+// direction is poorly defined), or, with the CT, within 75 degrees when both components
+// are bright along their centrelines (median CT >= side_bridge_min_hu) and the gap holds
+// plaque, not fat (as for side bridges, below: a vessel that bends at its stenosis or
+// occlusion); with the CT, a bridge runs along the cheapest path through
 // the gap, each step costing its length / (0.05 + f)^2 with f the local CT between the
 // tissue and lumen levels, within max(1.5 mm, a quarter of the gap) of the chord. A stenosis at a side branch's origin cuts the branch
 // off its parent's side, where no end points back: an end of a tree that is not rooted

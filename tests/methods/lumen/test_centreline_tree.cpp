@@ -175,6 +175,38 @@ TEST_CASE("a bridge follows the occluded vessel's plaque where it bends away fro
   CHECK(nearest_y_at_16(chord) == Approx(14).margin(0.3));
 }
 
+TEST_CASE("a vessel that bends at its occlusion is bridged when its gap holds plaque", "[lumen][centreline]") {
+  // A vessel along x to x = 14 (y = 14), occluded over 6 mm of plaque (90 HU, in the CT
+  // only) that turns towards +y, then along +y from (19, 19): the first end points about
+  // 50 degrees off the gap (more than 45, less than 75; the gap is over 3 mm).
+  const Tube before{{2, 14, 8}, {14, 14, 8}, 1.5, 400};
+  // The second vessel (8 mm) is the shorter, so no side bridge reaches it from the first.
+  auto after = [](double hu) { return Tube{{19, 19, 8}, {19, 27, 8}, 1.5, hu}; };
+  const Tube plaque1{{14, 14, 8}, {17, 15.5, 8}, 1.2, 90, false}, plaque2{{17, 15.5, 8}, {19, 19, 8}, 1.2, 90, false};
+  SECTION("plaque in the gap, both vessels bright: one tree") {
+    const Scene s = scene({plaque1, plaque2, before, after(400)});
+    const CentrelineTree t = extract_centrelines(s.mask, Volume<float>(), params(), &s.ct);
+    CHECK(t.bridges == 1);
+    CHECK(roots(t) == 1);
+  }
+  SECTION("fat in the gap: two vessels that only come near") {
+    const Scene s = scene({before, after(400)});
+    const CentrelineTree t = extract_centrelines(s.mask, Volume<float>(), params(), &s.ct);
+    CHECK(t.bridges == 0);
+    CHECK(roots(t) == 2);
+  }
+  SECTION("a fragment just above the lumen threshold beyond the plaque") {
+    const Scene s = scene({plaque1, plaque2, before, after(180)});
+    const CentrelineTree t = extract_centrelines(s.mask, Volume<float>(), params(), &s.ct);
+    CHECK(t.bridges == 0);
+  }
+  SECTION("without the CT, only ends that point at each other") {
+    const Scene s = scene({plaque1, plaque2, before, after(400)});
+    const CentrelineTree t = extract_centrelines(s.mask, Volume<float>(), params(), nullptr);
+    CHECK(t.bridges == 0);
+  }
+}
+
 TEST_CASE("a CT on another grid than the mask is refused", "[lumen][centreline][bad-input]") {
   const Scene s = scene({kParent});
   Geometry other = s.ct.geometry();
