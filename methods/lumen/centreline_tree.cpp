@@ -258,12 +258,6 @@ Vec physical(const Geometry& g, size_t i) {
   return g.to_physical({double(i % nx), double((i / nx) % ny), double(i / (nx * ny))});
 }
 
-// Ends of two bright trees with plaque between them are bridged when they point past
-// each other by up to this (degrees; 45, or 70 below 3 mm, otherwise). Found on test9_03
-// (seed 8): a 90 % RCA stenosis over 6 mm at a bend left ends 63 and 73 degrees off a
-// 3.5 mm gap.
-constexpr double kPlaqueBridgeMaxDeg = 75.0;
-
 // An end of a traced tree and the direction it points out of its component.
 struct End {
   size_t component;
@@ -420,7 +414,10 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
   // the lumen; a gap through fat joins two vessels that only come near (the LAD's tip and the RCA's course). Along
   // the straight bridge's points outside the mask, the brightest CT outside the mask
   // within 1 mm of each (the vessel's own path bends away from the chord); their median.
-  auto gap_level_hu = [&](const Vec& a, const Vec& b) {
+  // `outside_wide`: without the voxels on and in the wide structures (the aorta's blood
+  // beside an ostium is not plaque).
+  auto gap_level_hu = [&](const Vec& a, const Vec& b, bool outside_wide = false) {
+    const bool skip_wide = outside_wide && !to_wide.empty();
     std::vector<float> peak;
     const double l = norm(sub(b, a)), step = 0.5 * std::min({g.spacing[0], g.spacing[1], g.spacing[2]});
     int64_t reach[3];
@@ -433,7 +430,8 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
       for (int64_t Z = z - reach[2]; Z <= z + reach[2]; ++Z)
         for (int64_t Y = y - reach[1]; Y <= y + reach[1]; ++Y)
           for (int64_t X = x - reach[0]; X <= x + reach[0]; ++X)
-            if (ct->inside(X, Y, Z) && !lumen_in(X, Y, Z)) best = std::max(best, (*ct)(X, Y, Z));
+            if (ct->inside(X, Y, Z) && !lumen_in(X, Y, Z) && !(skip_wide && to_wide(X, Y, Z) <= 0))
+              best = std::max(best, (*ct)(X, Y, Z));
       if (std::isfinite(best)) peak.push_back(best);
     }
     if (peak.empty()) return -std::numeric_limits<double>::infinity();
@@ -460,10 +458,11 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
   struct Candidate {
     double score;
     size_t a, b;
+    bool bend;  // a bridge at a bend: after every plain one
   };
   std::vector<Candidate> candidates;
   const double cos_max = std::cos(45.0 * M_PI / 180.0), cos_short = std::cos(70.0 * M_PI / 180.0);
-  const double cos_plaque = std::cos(kPlaqueBridgeMaxDeg * M_PI / 180.0);
+  const double cos_bend = std::cos(p.bend_bridge_max_deg * M_PI / 180.0);
   for (size_t i = 0; i < ends.size(); ++i)
     for (size_t j = i + 1; j < ends.size(); ++j) {
       if (ends[i].component == ends[j].component) continue;
@@ -475,16 +474,19 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
       // Short gaps tolerate more bend: the direction of a ragged end is poorly defined.
       const double need = l < 3.0 ? cos_short : cos_max;
       // A vessel that bends at its stenosis or occlusion: ends that point past each other
-      // by up to kPlaqueBridgeMaxDeg, when both trees are bright along their centrelines
-      // and the gap between holds plaque, not fat (as for side bridges).
-      if (ci < need || cj < need) {
-        if (!ct || ci < cos_plaque || cj < cos_plaque) continue;
+      // by up to bend_bridge_max_deg, when both trees are bright along their centrelines
+      // and the gap between holds plaque, not fat (as for side bridges, but without the
+      // wide structures' blood beside it); after the plain bridges.
+      const bool bend = ci < need || cj < need;
+      if (bend) {
+        if (!ct || ci < cos_bend || cj < cos_bend) continue;
         if (!bright[ends[i].component] || !bright[ends[j].component]) continue;
-        if (gap_level_hu(ends[i].at, ends[j].at) < p.side_bridge_gap_min_hu) continue;
+        if (gap_level_hu(ends[i].at, ends[j].at, true) < p.side_bridge_gap_min_hu) continue;
       }
-      candidates.push_back({l * (3.0 - ci - cj), i, j});
+      candidates.push_back({l * (3.0 - ci - cj), i, j, bend});
     }
-  std::sort(candidates.begin(), candidates.end(), [](const auto& x, const auto& y) { return x.score < y.score; });
+  std::sort(candidates.begin(), candidates.end(),
+            [](const auto& x, const auto& y) { return x.bend != y.bend ? y.bend : x.score < y.score; });
   std::vector<size_t> root(traced.size());
   std::iota(root.begin(), root.end(), 0);
   auto find = [&](size_t x) {

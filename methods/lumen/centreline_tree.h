@@ -14,10 +14,11 @@
 // Gaps: a severe stenosis or an occlusion cuts the mask in two. An end of one
 // component is bridged to an end of another when they lie within max_gap_mm and both
 // ends point at each other within 45 degrees (70 below 3 mm, where a ragged end's
-// direction is poorly defined), or, with the CT, within 75 degrees when both components
-// are bright along their centrelines (median CT >= side_bridge_min_hu) and the gap holds
-// plaque, not fat (as for side bridges, below: a vessel that bends at its stenosis or
-// occlusion); with the CT, a bridge runs along the cheapest path through
+// direction is poorly defined), or, with the CT, within bend_bridge_max_deg when both
+// components are bright along their centrelines (median CT >= side_bridge_min_hu) and
+// the gap holds plaque, not fat (as for side bridges, below, but without the voxels on
+// and in wide structures, whose blood beside an ostium is not plaque: a vessel that bends
+// at its stenosis or occlusion); these bridges come after all the plain ones. With the CT, a bridge runs along the cheapest path through
 // the gap, each step costing its length / (0.05 + f)^2 with f the local CT between the
 // tissue and lumen levels, within max(1.5 mm, a quarter of the gap) of the chord. A stenosis at a side branch's origin cuts the branch
 // off its parent's side, where no end points back: an end of a tree that is not rooted
@@ -43,11 +44,14 @@ namespace stenomap {
 
 struct CentrelineParams {
   double min_branch_mm = 0, max_gap_mm = 0, smooth_mm = 0, step_mm = 0, tangent_mm = 0;
-  // Side bridges only for trees this bright along their centreline (HU; needs the CT),
-  // through a gap whose level (the median of the brightest CT within 1 mm of each of the
-  // bridge's points) is at least side_bridge_gap_min_hu.
+  // Side bridges, and bridges at bends, only for trees this bright along their centreline
+  // (HU; needs the CT), through a gap whose level (the median of the brightest CT within
+  // 1 mm of each of the bridge's points) is at least side_bridge_gap_min_hu.
   double side_bridge_min_hu = std::numeric_limits<double>::infinity();
   double side_bridge_gap_min_hu = -std::numeric_limits<double>::infinity();
+  // Bridges at bends: ends of two such trees that point past each other by up to this
+  // (degrees; <= 45: none beyond the plain rule).
+  double bend_bridge_max_deg = 0;
   // The scan's tissue and lumen levels (HU): with the CT, a bridge follows the brightest
   // path through its gap (the plaque and what is left of the lumen), not the chord.
   double tissue_hu = 0, lumen_hu = 0;

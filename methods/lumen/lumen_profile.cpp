@@ -132,6 +132,7 @@ LumenProfileParams LumenProfileParams::from(const ParamSet& s) {
   p.mask = {s.get_float("max_diameter_mm"), s.get_float("min_component_mm3"), s.get_float("mask_smooth_mm")};
   p.centrelines = {s.get_float("min_branch_mm"), s.get_float("max_gap_mm"), s.get_float("smooth_mm"),
                    s.get_float("step_mm"), s.get_float("tangent_mm")};
+  p.centrelines.bend_bridge_max_deg = s.get_float("bend_bridge_max_deg");
   p.cross_section = {s.get_float("disc_margin_mm"), s.get_float("ring_mm"), s.get_float("sample_mm"),
                      s.get_float("calcium_factor"), s.get_float("calcium_noise_sigmas"), s.get_float("edge_margin_mm"), s.get_float("calcium_rim_mm"),
                      s.get_float("bright_factor"),
@@ -168,8 +169,9 @@ ParamSchema lumen_profile_params() {
       float_param("min_component_mm3", 4, 0, 1e6, "mm^3", "smaller lumen components are noise"),
       float_param("min_branch_mm", 4, 0.5, 100, "mm", "a shorter path (plus the radius where it joins) is a spur, not a branch"),
       float_param("max_gap_mm", 10, 0, 50, "mm", "ends of the lumen mask that point at each other within this are bridged (occlusions)"),
-      float_param("side_bridge_fraction", 0.75, 0, 2, "", "a tree cut off at a side branch's origin (no end of its parent points back at it) is bridged to the parent's side within max_gap_mm only when the median CT along its centreline is at least tissue + this (lumen - tissue): noise fragments in the myocardium lie just above the lumen threshold (> 1: no side bridges)"),
-      float_param("side_bridge_gap_fraction", 0.3, 0, 1, "", "a side bridge's gap must hold plaque or a residual lumen, not fat: the median, over the bridge's points, of the brightest CT within 1 mm of each is at least tissue + this (lumen - tissue) (diagnostics: stenosed or occluded ostia 0.39-0.65, fat between two vessels that come near 0.12-0.22; the 1 mm peak holds the scan's noise, so a noise-free plaque-only gap reads its plaque alone, 0.24-0.36)"),
+      float_param("side_bridge_fraction", 0.75, 0, 2, "", "a tree cut off at a side branch's origin (no end of its parent points back at it) is bridged to the parent's side within max_gap_mm only when the median CT along its centreline is at least tissue + this (lumen - tissue), and two trees are bridged at a bend (bend_bridge_max_deg) only when both are: noise fragments in the myocardium lie just above the lumen threshold (> 1: no side bridges, no bridges at bends)"),
+      float_param("bend_bridge_max_deg", 75, 0, 90, "deg", "ends of two bright trees (side_bridge_fraction) that point past each other by up to this are bridged within max_gap_mm when their gap holds plaque (side_bridge_gap_fraction; the wide structures' blood beside it not counted): a vessel that bends at its stenosis or occlusion (<= 45: only ends that point at each other within 45 degrees, 70 below 3 mm)"),
+      float_param("side_bridge_gap_fraction", 0.3, 0, 1, "", "the gap of a side bridge, or of a bridge at a bend, must hold plaque or a residual lumen, not fat: the median, over the bridge's points, of the brightest CT within 1 mm of each is at least tissue + this (lumen - tissue) (diagnostics: stenosed or occluded ostia 0.39-0.65, fat between two vessels that come near 0.12-0.22; the 1 mm peak holds the scan's noise, so a noise-free plaque-only gap reads its plaque alone, 0.24-0.36)"),
       float_param("smooth_mm", 0.6, 0, 5, "mm", "Gaussian smoothing of the centreline along its arc"),
       float_param("step_mm", 0.25, 0.05, 2, "mm", "centreline point spacing"),
       float_param("tangent_mm", 3, 0.05, 10, "mm",

@@ -23,8 +23,8 @@ struct LumenProfileParams {
   CrossSectionParams cross_section;
   LesionParams lesions;
   double min_contrast_fraction = 0;            // a branch's median centre - ring contrast (or 10 mm above it), of lumen - tissue
-  double side_bridge_fraction = 0;             // side bridges: a cut-off tree's median CT, of lumen - tissue above tissue
-  double side_bridge_gap_fraction = 0;         // side bridges: the gap's level (median of its 1 mm peaks), of lumen - tissue above tissue
+  double side_bridge_fraction = 0;             // side bridges and bridges at bends: a tree's median CT, of lumen - tissue above tissue
+  double side_bridge_gap_fraction = 0;         // side bridges and bridges at bends: the gap's level (median of its 1 mm peaks), of lumen - tissue above tissue
   bool mask_neighbours = true;                 // rays into a parent's or child's lumen are masked
   bool split_junctions = true;                 // a parent's rays: masked only nearer a side branch's centreline than its own axis
   double map_taper = 0;                        // the map's fall from a lesion's centreline to its wall, of the degree

@@ -63,6 +63,7 @@ CentrelineParams params() {
   p.step_mm = 0.25;
   p.side_bridge_min_hu = -100 + 0.75 * (400 + 100);      // lumen 400, tissue -100
   p.side_bridge_gap_min_hu = -100 + 0.3 * (400 + 100);  // the gap holds plaque, not fat
+  p.bend_bridge_max_deg = 75;                           // the plugin's default
   p.tissue_hu = -100;
   p.lumen_hu = 400;
   return p;
@@ -176,22 +177,44 @@ TEST_CASE("a bridge follows the occluded vessel's plaque where it bends away fro
 }
 
 TEST_CASE("a vessel that bends at its occlusion is bridged when its gap holds plaque", "[lumen][centreline]") {
-  // A vessel along x to x = 14 (y = 14), occluded over 6 mm of plaque (90 HU, in the CT
-  // only) that turns towards +y, then along +y from (19, 19): the first end points about
-  // 50 degrees off the gap (more than 45, less than 75; the gap is over 3 mm).
+  // A vessel along x to x = 14 (y = 14), occluded over ~7 mm of plaque (90 HU, in the CT
+  // only) that turns towards +y, then along +y from (19, 19). As traced, the ends lie
+  // 5.5 mm apart and point 68 and 48 degrees off their gap: beyond the plain rule's 45
+  // (the gap is over 3 mm), within 75.
   const Tube before{{2, 14, 8}, {14, 14, 8}, 1.5, 400};
-  // The second vessel (8 mm) is the shorter, so no side bridge reaches it from the first.
   auto after = [](double hu) { return Tube{{19, 19, 8}, {19, 27, 8}, 1.5, hu}; };
   const Tube plaque1{{14, 14, 8}, {17, 15.5, 8}, 1.2, 90, false}, plaque2{{17, 15.5, 8}, {19, 19, 8}, 1.2, 90, false};
-  SECTION("plaque in the gap, both vessels bright: one tree") {
+  SECTION("plaque in the gap, both vessels bright: one tree, by the bend rule alone") {
     const Scene s = scene({plaque1, plaque2, before, after(400)});
     const CentrelineTree t = extract_centrelines(s.mask, Volume<float>(), params(), &s.ct);
     CHECK(t.bridges == 1);
     CHECK(roots(t) == 1);
+    CentrelineParams plain = params();
+    plain.bend_bridge_max_deg = 45;  // no side bridge or plain bridge joins them
+    const CentrelineTree without = extract_centrelines(s.mask, Volume<float>(), plain, &s.ct);
+    CHECK(without.bridges == 0);
+    CHECK(roots(without) == 2);
   }
   SECTION("fat in the gap: two vessels that only come near") {
     const Scene s = scene({before, after(400)});
     const CentrelineTree t = extract_centrelines(s.mask, Volume<float>(), params(), &s.ct);
+    CHECK(t.bridges == 0);
+    CHECK(roots(t) == 2);
+  }
+  SECTION("fat in the gap, a wide structure's blood beside it: not plaque") {
+    // Blood (400 HU, not in the mask: a wide structure's, as the coronary mask removes
+    // them) 1 mm beside the gap. Read as the gap's level it passes for plaque; with the
+    // distance to the wide structures it is left out.
+    const Tube blood{{15.5, 14, 9.2}, {18.5, 17.2, 9.6}, 0.5, 400, false};
+    const Scene s = scene({blood, before, after(400)});
+    Volume<float> to_wide(s.mask.geometry(), 10.0f);
+    for (int64_t z = 0; z < s.mask.nz(); ++z)
+      for (int64_t y = 0; y < s.mask.ny(); ++y)
+        for (int64_t x = 0; x < s.mask.nx(); ++x)
+          if (to_segment(s.mask.geometry().to_physical({double(x), double(y), double(z)}), blood.a, blood.b) <= blood.radius + 0.4)
+            to_wide(x, y, z) = 0;
+    CHECK(extract_centrelines(s.mask, Volume<float>(), params(), &s.ct).bridges == 1);
+    const CentrelineTree t = extract_centrelines(s.mask, to_wide, params(), &s.ct);
     CHECK(t.bridges == 0);
     CHECK(roots(t) == 2);
   }
