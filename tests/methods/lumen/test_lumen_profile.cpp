@@ -177,6 +177,33 @@ TEST_CASE("a calcified 70 % stenosis is found, significant, and classed calcifie
   CHECK(r.lesions[0].plaque == "calcified");
 }
 
+TEST_CASE("the lesions do not depend on how the scan's axes are stored: x and y flipped (LPS) read the same", "[lumen]") {
+  // The same voxels in the same physical places, stored with the i and j axes reversed
+  // (direction diag(-1, -1, 1), as a DICOM series in LPS often is): the centrelines,
+  // cross-sections and the calcium's 3D region all work in the patient frame.
+  const PhantomDataset d = generate_phantoms("three_stenoses", 1,
+      {"length_mm=40", "background_hu=-100", "noise_hu=20", "plaque=calcified", "obstructions=0.5,0.7"}).front();
+  const Volume<float>& a = d.image;
+  Geometry g = a.geometry();
+  g.direction = {-1, 0, 0, 0, -1, 0, 0, 0, 1};
+  g.origin = a.geometry().to_physical({double(a.nx() - 1), double(a.ny() - 1), 0});
+  Volume<float> flipped(g);
+  for (int64_t z = 0; z < a.nz(); ++z)
+    for (int64_t y = 0; y < a.ny(); ++y)
+      for (int64_t x = 0; x < a.nx(); ++x) flipped(a.nx() - 1 - x, a.ny() - 1 - y, z) = a(x, y, z);
+  REQUIRE(distance(flipped.geometry().to_physical({0, 0, 0}), a.geometry().to_physical({double(a.nx() - 1), double(a.ny() - 1), 0})) < 1e-9);
+  const LumenProfileResult r = detect_lesions(a, defaults()), f = detect_lesions(flipped, defaults());
+  REQUIRE(r.lesions.size() == 2);
+  REQUIRE(f.lesions.size() == r.lesions.size());
+  for (size_t k = 0; k < r.lesions.size(); ++k) {
+    CAPTURE(k, r.lesions[k].degree, f.lesions[k].degree);
+    CHECK(distance(f.lesions[k].centre_mm, r.lesions[k].centre_mm) < 0.5);
+    CHECK(f.lesions[k].degree == Approx(r.lesions[k].degree).margin(0.02));
+    CHECK(f.lesions[k].mld_mm == Approx(r.lesions[k].mld_mm).margin(0.05));
+    CHECK(f.lesions[k].plaque == r.lesions[k].plaque);
+  }
+}
+
 TEST_CASE("no vessel: an empty lesion list and a note, not an error", "[lumen][bad-input]") {
   Geometry g;
   g.size = {40, 40, 30};
