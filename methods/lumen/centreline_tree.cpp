@@ -411,9 +411,10 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
   std::vector<Traced> traced = trace_all(lumen, depth, to_wide, p);
 
   // A stenosed gap (at an ostium, or where a vessel bends) holds plaque and what is left of
-  // the lumen; a gap through fat joins two vessels that only come near (the LAD's tip and the RCA's course). Along
-  // the straight bridge's points outside the mask, the brightest CT outside the mask
-  // within 1 mm of each (the vessel's own path bends away from the chord); their median.
+  // the lumen; a gap through fat joins two vessels that only come near (the LAD's tip and
+  // the RCA's course). Along the straight bridge's points outside the mask, the brightest
+  // CT outside the mask within 1 mm of each (the vessel's own path bends away from the
+  // chord); their median.
   // `outside_wide`: without the voxels on and in the wide structures (the aorta's blood
   // beside an ostium is not plaque).
   auto gap_level_hu = [&](const Vec& a, const Vec& b, bool outside_wide = false) {

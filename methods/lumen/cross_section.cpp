@@ -223,6 +223,12 @@ constexpr double kMinCalciumRunMm = 0.75;
 constexpr double kRegionMarginSigmas = 5.0;
 constexpr double kMaxRegionArcMm = 6.0;
 
+// Richardson-Lucy's floor for a calcium section's image (it needs y - floor > 0): below
+// the lowest background a ray may take (kMaxSectorDrop).
+double deblur_floor_hu(const CrossSection& cs) {
+  return cs.background_hu - kMaxSectorDrop * std::max(cs.lumen_hu - cs.background_hu, 1.0);
+}
+
 // The lumen's own centre in a section holding calcium (cross_section.h): on a grid of
 // kOriginStepMm over the disc of radius r_loc, smoothed 3 x 3, the sample that lies
 // deepest inside the blood-level band, maximising min(distance to a sample >= bright_hu,
@@ -585,7 +591,7 @@ void remeasure_sections(const Volume<float>& ct, const Branch& branch, const Cro
           lo[a] = std::min(lo[a], static_cast<int64_t>(std::floor(c[a] - d)));
           hi[a] = std::max(hi[a], static_cast<int64_t>(std::ceil(c[a] + d)));
         }
-        floor_hu = std::min(floor_hu, cs.background_hu - kMaxSectorDrop * std::max(cs.lumen_hu - cs.background_hu, 1.0));
+        floor_hu = std::min(floor_hu, deblur_floor_hu(cs));
       }
       regions.push_back(deconvolve_region(crop_region(ct, lo, hi), sigma, p.calcium_deblur_iterations, floor_hu));
       for (size_t q = k; q <= e; ++q) region[q] = static_cast<int>(regions.size()) - 1;
@@ -620,7 +626,7 @@ void remeasure_sections(const Volume<float>& ct, const Branch& branch, const Cro
       plane.centre_mm = cp.position_mm;
       basis(cp.tangent, plane.u, plane.w);  // sample_disc's axes
       plane.values = std::move(g.raw);
-      const double floor_hu = cs.background_hu - kMaxSectorDrop * std::max(cs.lumen_hu - cs.background_hu, 1.0);
+      const double floor_hu = deblur_floor_hu(cs);
       const SectionImage sharp = deconvolve_section(plane, psf_sigma_mm, p.calcium_deblur_iterations, floor_hu);
       const auto on_plane = [&sharp](const Vec& x) { return sharp.sample(x); };
       measure_rays(on_plane, on_ct, false, cp, r, p, nearby_lumen(cp, r, p, neighbours), again);

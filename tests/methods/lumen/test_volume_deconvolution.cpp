@@ -58,6 +58,14 @@ double flux(const Volume<float>& a, double floor_hu) {
 
 double diameter(const CrossSection& cs) { return 2 * std::sqrt(cs.area_mm2 / std::numbers::pi); }
 
+// Pass 3 on a copy of `measured` at the 0.4 mm PSF, calcium sections deblurred in 3D or plane by plane.
+std::vector<CrossSection> remeasured(const Volume<float>& ct, const Branch& b, CrossSectionParams p,
+                                     std::vector<CrossSection> measured, bool in_3d) {
+  p.calcium_deblur_3d = in_3d;
+  remeasure_sections(ct, b, p, 0.4, {}, measured);
+  return measured;
+}
+
 }  // namespace
 
 TEST_CASE("a cropped region keeps its voxels and their physical frame", "[lumen][deconvolution]") {
@@ -186,11 +194,7 @@ TEST_CASE("short calcified stenoses: deblurred in 3D, their throats read closer 
             if (std::abs(b.points[k].arc_mm - xc) < std::abs(b.points[mid].arc_mm - xc)) mid = k;
           const auto measured = measure_cross_sections(ct, b, p);
           REQUIRE(measured[mid].holds_calcium);
-          auto in_3d = measured, in_2d = measured;
-          p.calcium_deblur_3d = true;
-          remeasure_sections(ct, b, p, 0.4, {}, in_3d);
-          p.calcium_deblur_3d = false;
-          remeasure_sections(ct, b, p, 0.4, {}, in_2d);
+          const auto in_3d = remeasured(ct, b, p, measured, true), in_2d = remeasured(ct, b, p, measured, false);
           CHECK(in_3d[mid].holds_calcium);
           const double e3 = diameter(in_3d[mid]) - 2 * r0, e2 = diameter(in_2d[mid]) - 2 * r0;
           sq3 += e3 * e3, sq2 += e2 * e2, ++scenes;
@@ -220,11 +224,7 @@ TEST_CASE("the 3D pass measures a calcium section on the deblurred CT, and witho
   const auto measured = measure_cross_sections(ct, b, p);
   const size_t mid = measured.size() / 2;
   REQUIRE(measured[mid].holds_calcium);
-  auto in_3d = measured, in_2d = measured;
-  p.calcium_deblur_3d = true;
-  remeasure_sections(ct, b, p, 0.4, {}, in_3d);
-  p.calcium_deblur_3d = false;
-  remeasure_sections(ct, b, p, 0.4, {}, in_2d);
+  const auto in_3d = remeasured(ct, b, p, measured, true), in_2d = remeasured(ct, b, p, measured, false);
   CHECK(in_3d[mid].area_mm2 != measured[mid].area_mm2);
   CHECK(in_3d[mid].area_mm2 != in_2d[mid].area_mm2);
   CHECK(in_3d[mid].holds_calcium);
