@@ -2,6 +2,7 @@
 // grades with occlusions), coronary diameters of about 9-15 voxels, small grids.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -121,4 +122,29 @@ TEST_CASE("a suite lists its datasets without making them, and each source makes
   }
   CHECK(list_phantoms("eval10", 3, {"only=" + all[4].name}).size() == 1);
   CHECK_THROWS_WITH(list_phantoms("eval11", 3), Catch::Contains("did you mean 'eval10'"));
+}
+
+// The diagnostic suites (docs/lumen-profile.md, "Diagnostic suites") are read only when
+// someone runs them: each must stay a valid spec with stenoses to score.
+TEST_CASE("the diagnostic suites of experiments/phantoms are valid specs", "[phantoms][suites]") {
+  const std::filesystem::path dir = std::filesystem::path(STENOMAP_SOURCE_DIR) / "experiments" / "phantoms";
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() != ".yaml") continue;
+    ++files;
+    INFO(e.path().filename().string());
+    std::vector<Scene> scenes;
+    REQUIRE_NOTHROW(scenes = load_spec(e.path().string(), 1));
+    CHECK_FALSE(scenes.empty());
+    for (const Scene& s : scenes) CHECK_FALSE(s.stenoses.empty());
+  }
+  CHECK(files >= 8);  // the directory was found and read
+  // plaque_hu5 draws the same stenoses with the plaque at five levels, in order.
+  const std::vector<Scene> levels = load_spec((dir / "plaque_hu5.yaml").string(), 1);
+  REQUIRE(levels.size() == 5);
+  const double expected[] = {-90, 0, 45, 80, 120};
+  for (size_t i = 0; i < levels.size(); ++i) {
+    CHECK(levels[i].plaque.noncalcified_hu == Approx(expected[i]));
+    CHECK(levels[i].stenoses.size() == 2);
+  }
 }
