@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -610,6 +611,44 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
     }
   }
   return tree;
+}
+
+std::vector<std::pair<size_t, size_t>> turning_junctions(const CentrelineTree& tree, double arm_mm) {
+  std::vector<std::pair<size_t, size_t>> out;
+  // The unit chord from the point `from` of b to its farthest point within arm_mm of arc
+  // (backwards when dir < 0); nullopt where that lies under half of arm_mm away (the
+  // branch ends there).
+  auto arm = [&](const Branch& b, size_t from, int dir) -> std::optional<std::array<double, 3>> {
+    const double s0 = b.points[from].arc_mm;
+    size_t far = from;
+    for (size_t k = from; k < b.points.size() && std::abs(b.points[k].arc_mm - s0) <= arm_mm; k = dir > 0 ? k + 1 : k - 1) {
+      far = k;
+      if (dir < 0 && k == 0) break;
+    }
+    if (std::abs(b.points[far].arc_mm - s0) < 0.5 * arm_mm) return std::nullopt;
+    std::array<double, 3> d;
+    for (int a = 0; a < 3; ++a) d[a] = b.points[far].position_mm[a] - b.points[from].position_mm[a];
+    const double l = std::hypot(d[0], d[1], d[2]);
+    if (l <= 0) return std::nullopt;
+    for (double& c : d) c /= l;
+    return d;
+  };
+  auto dot = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  };
+  for (const Branch& child : tree.branches) {
+    if (child.parent < 0 || child.parent_point < 0 || child.points.empty()) continue;
+    const Branch& parent = tree.branches[static_cast<size_t>(child.parent)];
+    const size_t at = static_cast<size_t>(child.parent_point);
+    if (at >= parent.points.size()) continue;
+    const auto before = arm(parent, at, -1), after = arm(parent, at, +1), side = arm(child, 0, +1);
+    if (!before || !after || !side) continue;
+    // The most nearly opposite pair has the lowest dot product.
+    const double own = dot(*before, *after);
+    if (dot(*before, *side) < own || dot(*after, *side) < own)
+      out.emplace_back(static_cast<size_t>(child.parent), at);
+  }
+  return out;
 }
 
 }  // namespace stenomap

@@ -39,6 +39,8 @@ constexpr double kMaxSectorDrop = 0.5;
 // The lumen level: the median within this of the centreline (a blurred small vessel
 // falls off well before half its radius).
 constexpr double kCoreRadiusMm = 0.3;
+// A plaque level (plaque_hu) is a ray's background only this share of L - B below blood.
+constexpr double kMinPlaqueContrast = 0.25;
 // A neighbouring lumen's blur reaches this far beyond its radius.
 constexpr double kNeighbourHaloMm = 0.5;
 // A sample is in a side branch (NeighbourLumen::by_nearest_axis) when it is nearer to the
@@ -387,7 +389,15 @@ void measure_rays(const auto& sample, const auto& values, bool one_image, const 
       b[j] = std::clamp(fv.wide(j, lowest), B - kMaxSectorDrop * contrast, B + kMaxSectorRise * contrast);
       edge_width[j] = edge_width_75_25(f, j, b[j], L, limit[j]);
       if (psf_sigma_mm > 0) {
-        const auto e = local_half_edge(f, j, 0.5 * (L + b[j]), lowest);
+        auto e = local_half_edge(f, j, 0.5 * (L + b[j]), lowest);
+        // A ray that ends well inside the vessel's local radius crosses plaque: its
+        // background is the plaque's level, not the fat beyond a plaque thinner than the
+        // blur (cross_section.h). Only a plaque level between b and blood, well below L.
+        if (e && *e < p.plaque_ray_fraction * r_loc && p.plaque_hu > b[j] && p.plaque_hu < L - kMinPlaqueContrast * contrast)
+          if (const auto in_plaque = local_half_edge(f, j, 0.5 * (L + p.plaque_hu), lowest)) {
+            b[j] = p.plaque_hu;
+            e = in_plaque;
+          }
         if (e) {
           limit[j] = *e;
           tail[j] = blurred_disc_tail_mm2(*e, psf_sigma_mm).value_or(0.0) * dtheta;

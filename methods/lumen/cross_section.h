@@ -49,6 +49,11 @@
 // lowest point in the fat beyond it, where the plaque between would count as lumen at
 // (P - b) / (L - b); the half level ends the ray nearer the lumen's own edge. A ray that
 // starts below the half level (a lumen narrower than the blur) still integrates out to b.
+// A ray whose half edge lies inside plaque_ray_fraction of r_local crosses plaque (a
+// healthy vessel's rays end near r_local): its background is the plaque's level
+// plaque_hu, not the fat beyond a plaque too thin to show its own level under the blur,
+// and the ray ends at (L + plaque_hu) / 2 instead, the same tail added (a prior: a plaque
+// darker than plaque_hu reads narrower, a brighter one wider).
 // Pass 3, calcium sections, with the scan's PSF sigma s: the CT around every run of
 // consecutive sections holding calcium (a box reaching each section's rays from any
 // origin within r_local, and 5 s beyond; a run longer than 6 mm in boxes of up to 6 mm
@@ -79,6 +84,9 @@ struct CrossSectionParams {
   bool lumen_level_without_calcium = false;  // L(s) from the sections that hold no calcium
   bool calcium_deblur_3d = false;  // pass 3: the CT around each run of calcium sections deblurred in 3D, not each plane in 2D
   bool local_half_edge = false;  // pass 3, sections without calcium: edge rays end at (L + b) / 2, the PSF's tail added
+  // Pass 3, local half edge: a ray ending inside plaque_ray_fraction of r_local has
+  // plaque_hu as its background (0: every ray its own lowest point).
+  double plaque_hu = 0, plaque_ray_fraction = 0;
 };
 
 struct CrossSection {

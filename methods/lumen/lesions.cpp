@@ -82,7 +82,8 @@ BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections
     const bool at_start = arc[k] < p.end_margin_mm;
     const bool at_end = arc[k] > total - p.end_margin_mm;
     const bool masked = pr.sections[k].masked_share > p.max_masked_share;
-    if (in_parent || at_start || at_end || masked) pr.measurable[k] = 0;
+    const bool corner = k < junction.size() && junction[k] == kCornerPoint;
+    if (in_parent || at_start || at_end || masked || corner) pr.measurable[k] = 0;
   }
   std::vector<double> area(n);
   for (size_t k = 0; k < n; ++k) area[k] = pr.sections[k].area_mm2;

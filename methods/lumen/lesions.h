@@ -69,6 +69,12 @@ struct Lesion {
 // origin, the radius taken over the branch's first points inside the parent's lumen,
 // covered 3-6 mm of a short LM's healthy sections where no ray reached the branch:
 // test9_02.)
+// A junction mark of its own: a point at a turning junction's corner
+// (centreline_tree.h, turning_junctions), not measured at all.
+inline constexpr uint8_t kCornerPoint = 2;
+// Arms of kCornerArmMm decide whether a branch turns at a junction, and its points within
+// that of the junction are its corner.
+inline constexpr double kCornerArmMm = 2.0;
 std::vector<uint8_t> junction_zone(const Branch& b, const std::vector<CrossSection>& sections, double margin_mm);
 
 // `excluded_start_mm`: the branch's first mm lie inside (or next to) its parent's lumen;

@@ -139,10 +139,13 @@ LumenProfileParams LumenProfileParams::from(const ParamSet& s) {
                      static_cast<int>(s.get_int("rays")),              s.get_bool("calcium_recentre"),
                      static_cast<int>(s.get_int("calcium_deblur_iterations")), s.get_bool("lumen_level_without_calcium"),
                      s.get_bool("calcium_deblur_3d"),                   s.get_bool("local_half_edge")};
+  p.cross_section.plaque_hu = s.get_float("plaque_hu");
+  p.cross_section.plaque_ray_fraction = s.get_float("plaque_ray_fraction");
   p.lesions = {s.get_float("reference_window_mm"), s.get_float("healthy_drop"), s.get_float("degree_smooth_mm"),
                s.get_float("run_threshold"),       s.get_float("merge_gap_mm"), s.get_float("min_degree"),
                s.get_float("end_margin_mm"),       s.get_float("T_constrict"),  s.get_float("max_masked_share"),
                s.get_float("psf_sigma_mm"),        static_cast<int>(s.get_int("deblur_iterations"))};
+  p.junction_corners = s.get_bool("junction_corners");
   p.min_contrast_fraction = s.get_float("min_contrast_fraction");
   p.side_bridge_fraction = s.get_float("side_bridge_fraction");
   p.side_bridge_gap_fraction = s.get_float("side_bridge_gap_fraction");
@@ -189,6 +192,9 @@ ParamSchema lumen_profile_params() {
       bool_param("lumen_level_without_calcium", true, "the lumen level along a branch from its cross-sections that hold no calcium (a calcified stenosis's core is raised by the calcium's blur)"),
       bool_param("calcium_deblur_3d", true, "the CT around each run of cross-sections holding calcium is deblurred in 3D (Richardson-Lucy, calcium_deblur_iterations steps, the PSF per axis), so the rays' ends are found where neither the calcium's blur nor the wider neighbouring sections' fill the lumen (else each section's plane image is deblurred in 2D, which leaves the blur along the vessel)"),
       bool_param("local_half_edge", true, "once the scan's PSF is known, the sections without calcium are measured again: a ray that ends at an edge and starts above the half level between blood and its own background ends where it first falls below it, and the tail of a disc blurred by the PSF is added beyond (else at the background's lowest point within edge_margin_mm, which lies in the fat beyond a plaque thinner than that, and the plaque between counts in part as lumen)"),
+      float_param("plaque_hu", 50, -200, 300, "HU", "non-calcified plaque's level (a prior: fibro-fatty plaque is reported at roughly 30-130 HU), the background of a ray that ends inside plaque_ray_fraction of the local vessel radius: a plaque thinner than the blur does not show its own level, and the fat beyond it would put the half level outside the lumen"),
+      float_param("plaque_ray_fraction", 0.7, 0, 1, "", "local half edge: a ray whose half edge lies inside this share of the local vessel radius crosses plaque, and its background is plaque_hu (0: every ray's background is its own lowest point)"),
+      bool_param("junction_corners", true, "a branch that turns at a junction from one vessel into another (of the three arms there its own two are not the most nearly opposite pair: a tree traced from a distal root) is not measured within 2 mm of the junction where its rays reach the other vessels: its sections cut the corner's walls and read narrow"),
       bool_param("calcium_recentre", true, "a cross-section holding calcium casts its rays from the lumen's own centre (the sample deepest inside the blood-level band), not from the centreline point"),
       float_param("bright_factor", 0.1, 0.02, 2, "", "smoothed samples above lumen + factor (lumen - background) are calcium blooming or another bright structure, not lumen"),
       float_param("reference_window_mm", 8, 1, 50, "mm", "half window of the robust reference-diameter fit"),
@@ -287,6 +293,16 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
   // whose rays reach one, and the blur beside them.
   if (p.mask_neighbours)
     for (size_t b = 0; b < nb; ++b) junction[b] = junction_zone(r.tree.branches[b], sections[b], p.junction_margin_mm);
+  // A branch that turns through a junction into another vessel (TEASAR's path from a
+  // distal root) cuts the corner's walls where its rays reach the other arms.
+  if (p.junction_corners && p.mask_neighbours)
+    for (const auto& [b, at] : turning_junctions(r.tree, kCornerArmMm)) {
+      const Branch& br = r.tree.branches[b];
+      const double s0 = br.points[at].arc_mm;
+      for (size_t k = 0; k < br.points.size(); ++k)
+        if (std::abs(br.points[k].arc_mm - s0) <= kCornerArmMm && sections[b][k].masked_share > 0)
+          junction[b][k] = kCornerPoint;
+    }
   tbb::parallel_for(size_t{0}, nb, [&](size_t b) {
     r.profiles[b] = branch_profile(r.tree.branches[b], std::move(sections[b]), excluded[b], junction[b], p.lesions,
                                    r.psf_sigma_mm);

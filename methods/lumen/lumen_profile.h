@@ -27,6 +27,7 @@ struct LumenProfileParams {
   double side_bridge_gap_fraction = 0;         // side bridges and bridges at bends: the gap's level (median of its 1 mm peaks), of lumen - tissue above tissue
   bool mask_neighbours = true;                 // rays into a parent's or child's lumen are masked
   bool split_junctions = true;                 // a parent's rays: masked only nearer a side branch's centreline than its own axis
+  bool junction_corners = true;                // a branch turning through a junction is not measured at its corner
   double map_taper = 0;                        // the map's fall from a lesion's centreline to its wall, of the degree
   // No reference fit within this of a section with masked rays (lesions.h junction_zone;
   // without masks: within a side branch's radius + this of its origin).

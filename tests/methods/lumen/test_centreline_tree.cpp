@@ -283,3 +283,45 @@ TEST_CASE("a cross-section's normal follows the vessel's axis through an eccentr
   CHECK(one_step > 12);
   CHECK(chord < 6);
 }
+
+TEST_CASE("a branch that turns through a junction into another vessel is found; one that runs straight through is not",
+          "[lumen][centreline]") {
+  // A polyline branch sampled every 0.25 mm: 10 mm along +x to J = (10, 0, 0), then 10 mm
+  // along `out`; a child from J along `side`.
+  auto branch = [](const Vec& out) {
+    Branch b;
+    double s = 0;
+    for (int k = 0; k <= 40; ++k, s += 0.25) b.points.push_back({{0.25 * k, 0, 0}, {1, 0, 0}, 1.0, s});
+    for (int k = 1; k <= 40; ++k, s += 0.25)
+      b.points.push_back({{10 + 0.25 * k * out[0], 0.25 * k * out[1], 0.25 * k * out[2]}, out, 1.0, s});
+    return b;
+  };
+  auto tree = [&](const Vec& out, const Vec& side) {
+    CentrelineTree t;
+    t.branches.push_back(branch(out));
+    Branch child;
+    child.id = 1;
+    child.parent = 0;
+    child.parent_point = 40;
+    for (int k = 0; k <= 40; ++k)
+      child.points.push_back({{10 + 0.25 * k * side[0], 0.25 * k * side[1], 0.25 * k * side[2]}, side, 1.0, 0.25 * k});
+    t.branches.push_back(child);
+    return t;
+  };
+  const double c = std::cos(M_PI / 3), s = std::sin(M_PI / 3);
+  // The branch turns 60 degrees into the side vessel; the child continues straight.
+  const auto turning = turning_junctions(tree({c, s, 0}, {1, 0, 0}), 2.0);
+  REQUIRE(turning.size() == 1);
+  CHECK(turning[0].first == 0);
+  CHECK(turning[0].second == 40);
+  // The branch runs straight on; the child leaves at 60 degrees (or at 90).
+  CHECK(turning_junctions(tree({1, 0, 0}, {c, s, 0}), 2.0).empty());
+  CHECK(turning_junctions(tree({1, 0, 0}, {0, 0, 1}), 2.0).empty());
+  // A bend of 30 degrees at J with the child leaving at 80 degrees the other way: the
+  // branch's own arms are still the most nearly opposite pair.
+  CHECK(turning_junctions(tree({std::cos(M_PI / 6), std::sin(M_PI / 6), 0}, {std::cos(-4 * M_PI / 9), std::sin(-4 * M_PI / 9), 0}), 2.0).empty());
+  // The branch's own arm behind J shorter than arm_mm but over half of it: still decided;
+  // under half: nothing to decide.
+  CHECK(turning_junctions(tree({c, s, 0}, {1, 0, 0}), 12.0).size() == 1);
+  CHECK(turning_junctions(tree({c, s, 0}, {1, 0, 0}), 24.0).empty());
+}

@@ -169,6 +169,7 @@ TEST_CASE("with the scan's PSF a ray ends at its local half level: a plaque thin
   // plaque's share of it is largest), PSF 0.4 mm. At 60 % the plaque is 0.78 mm thick,
   // under edge_margin_mm (0.8): the lowest background of each ray lies in the fat beyond.
   auto p = section_defaults();
+  p.plaque_ray_fraction = 0;  // the half edge alone (the plaque level: the next test)
   const double ro = 1.3, psf = 0.4;
   auto diameter_at = [&](double rl, double plaque_hu, bool local) {
     auto v = straight_scene(0.4, [&](double x, double y, double z) {
@@ -215,6 +216,49 @@ TEST_CASE("with the scan's PSF a ray ends at its local half level: a plaque thin
   CHECK(diameter_at(0.39, 45, true) == Approx(diameter_at(0.39, 45, false)));
   p.local_half_edge = false;
   CHECK(diameter_at(0.52, 45, true) == Approx(diameter_at(0.52, 45, false)));
+}
+
+TEST_CASE("a ray that ends well inside the vessel's radius has the plaque's level as its background", "[lumen][section]") {
+  // The scene of the test above: a 2.6 mm vessel in -100 HU fat, narrowed over 4 mm to a
+  // lumen of radius rl by plaque of plaque_hu, blood 356 HU, PSF 0.4 mm; measured with the
+  // local half edge, each ray's background its lowest point (fat beyond a thin plaque) or,
+  // where the ray ends inside plaque_ray_fraction of the local radius, plaque_hu (50).
+  auto p = section_defaults();
+  REQUIRE(p.plaque_hu == 50);
+  REQUIRE(p.plaque_ray_fraction > 0);
+  const double ro = 1.3, psf = 0.4, fraction = p.plaque_ray_fraction;
+  auto diameter_at = [&](double rl, double plaque_hu, double f) {
+    auto v = straight_scene(0.4, [&](double x, double y, double z) {
+      const double d = std::hypot(y, z);
+      return d < (std::abs(x - 12.6) < 2 ? rl : ro) ? 356.0 : d < ro ? plaque_hu : -100.0;
+    }, psf);
+    const Branch b = axis_branch(v, ro);
+    p.plaque_ray_fraction = f;
+    auto cs = measure_cross_sections(v, b, p);
+    remeasure_sections(v, b, p, psf, {}, cs);
+    const auto& mid = cs[cs.size() / 2];
+    return 2 * std::sqrt(mid.area_mm2 / std::numbers::pi);
+  };
+  // A healthy vessel's rays end near its radius: the rule does not touch them.
+  CHECK(diameter_at(ro, -100, fraction) == diameter_at(ro, -100, 0));
+  // Plaque of 30-60 HU around lumens of 1.04 and 1.30 mm. The fat's level reads them
+  // wide (45 HU: 1.13 and 1.41 mm, when written); the plaque's level reads them narrower,
+  // and at this low contrast a little narrow (0.95 and 1.16 mm): the fat beyond a plaque
+  // thinner than two PSF sigmas pulls the profile below (L + plaque_hu) / 2 early. A
+  // lumen whose blurred peak stays under that level keeps the fat's reading (30 HU,
+  // 1.04 mm).
+  for (double plaque : {30.0, 45.0, 60.0})
+    for (double rl : {0.52, 0.65}) {
+      const double fat = diameter_at(rl, plaque, 0), level = diameter_at(rl, plaque, fraction);
+      CAPTURE(plaque, rl, fat, level);
+      CHECK(level <= fat);
+      CHECK(std::abs(level - 2 * rl) <= 0.18);
+    }
+  CHECK(diameter_at(0.52, 45, fraction) < diameter_at(0.52, 45, 0) - 0.1);
+  CHECK(diameter_at(0.65, 45, fraction) < diameter_at(0.65, 45, 0) - 0.1);
+  // The rule assumes plaque: a lumen narrowed by fat-dark plaque (-100 HU) reads
+  // narrower with it than without (the price of the prior; docs/lumen-profile.md).
+  CHECK(diameter_at(0.65, -100, fraction) < diameter_at(0.65, -100, 0));
 }
 
 TEST_CASE("noise's brightest speck in a thin vessel is not calcium; a calcification 1.5 mm long still is", "[lumen][section]") {
