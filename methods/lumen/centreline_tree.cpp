@@ -8,6 +8,7 @@
 #include <limits>
 #include <numeric>
 #include <queue>
+#include <utility>
 #include <stdexcept>
 
 #include "framework/volume/distance_transform.h"
@@ -613,6 +614,9 @@ CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume
   return tree;
 }
 
+// A branch that bends by less than this at a junction is not turning into another vessel.
+constexpr double kMinCornerTurnDeg = 30.0;
+
 std::vector<std::pair<size_t, size_t>> turning_junctions(const CentrelineTree& tree, double arm_mm) {
   std::vector<std::pair<size_t, size_t>> out;
   // The unit chord from the point `from` of b to its farthest point within arm_mm of arc
@@ -637,14 +641,19 @@ std::vector<std::pair<size_t, size_t>> turning_junctions(const CentrelineTree& t
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
   };
   for (const Branch& child : tree.branches) {
-    if (child.parent < 0 || child.parent_point < 0 || child.points.empty()) continue;
+    if (child.parent < 0 || child.parent_point < 0 || child.points.empty() ||
+        static_cast<size_t>(child.parent) >= tree.branches.size())
+      continue;
     const Branch& parent = tree.branches[static_cast<size_t>(child.parent)];
     const size_t at = static_cast<size_t>(child.parent_point);
     if (at >= parent.points.size()) continue;
     const auto before = arm(parent, at, -1), after = arm(parent, at, +1), side = arm(child, 0, +1);
     if (!before || !after || !side) continue;
-    // The most nearly opposite pair has the lowest dot product.
+    // The most nearly opposite pair has the lowest dot product; a branch that bends by
+    // under kMinCornerTurnDeg runs on in its own vessel (a bifurcation whose child
+    // leaves a little straighter, as the LCX may from the LM).
     const double own = dot(*before, *after);
+    if (own <= -std::cos(kMinCornerTurnDeg * M_PI / 180)) continue;
     if (dot(*before, *side) < own || dot(*after, *side) < own)
       out.emplace_back(static_cast<size_t>(child.parent), at);
   }

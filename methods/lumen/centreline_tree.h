@@ -36,6 +36,7 @@
 // lesion's length, and a shorter chord tilts the section through the lesion).
 #include <array>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "framework/volume/volume.h"
@@ -86,12 +87,14 @@ struct CentrelineTree {
 CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen, const Volume<float>& to_wide_mm,
                                    const CentrelineParams& p, const Volume<float>* ct = nullptr);
 
-// Junctions where a branch turns from one vessel into another: at a child's origin J,
-// of the three arms (J to the branch's farthest points within arm_mm of arc before and
-// after it, and along the child; each at least arm_mm / 2 long, else J is not decided)
-// the branch's own two are not the most nearly opposite pair (a tree
-// traced from a distal root runs from one vessel into another through a bifurcation, and
-// the straight continuation is the child). Per turning junction: the branch and J's point.
+// Junctions where a branch turns from one vessel into another: at a child's origin (the
+// branch's point J nearest to the child's first point), of the three arms (unit chords
+// from J to the branch's farthest points within arm_mm of arc before and after it, and
+// from the child's first point to its farthest within arm_mm; each at least arm_mm / 2
+// long, else J is not decided) the branch's own two are not the most nearly opposite
+// pair, and the branch bends there by at least 30 degrees (a tree traced from a distal
+// root runs from one vessel into another through a bifurcation, and the straight
+// continuation is the child). Per turning junction: the branch and J's point.
 std::vector<std::pair<size_t, size_t>> turning_junctions(const CentrelineTree& tree, double arm_mm);
 
 }  // namespace stenomap

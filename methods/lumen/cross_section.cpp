@@ -39,7 +39,8 @@ constexpr double kMaxSectorDrop = 0.5;
 // The lumen level: the median within this of the centreline (a blurred small vessel
 // falls off well before half its radius).
 constexpr double kCoreRadiusMm = 0.3;
-// A plaque level (plaque_hu) is a ray's background only this share of L - B below blood.
+// A plaque level (plaque_hu) is a ray's background only when at least this share of
+// L - B below the lumen level L.
 constexpr double kMinPlaqueContrast = 0.25;
 // A neighbouring lumen's blur reaches this far beyond its radius.
 constexpr double kNeighbourHaloMm = 0.5;

@@ -53,7 +53,11 @@
 // healthy vessel's rays end near r_local): its background is the plaque's level
 // plaque_hu, not the fat beyond a plaque too thin to show its own level under the blur,
 // and the ray ends at (L + plaque_hu) / 2 instead, the same tail added (a prior: a plaque
-// darker than plaque_hu reads narrower, a brighter one wider).
+// darker than plaque_hu reads narrower, a brighter one wider). It keeps its own b when
+// plaque_hu <= b, when plaque_hu lies within 0.25 (L - B) of L, or when the ray starts
+// below (L + plaque_hu) / 2. r_local follows the mask's radius: in the middle of a lesion
+// longer than ~6 mm it is the narrowed one, and a centreline far off a healthy lumen's
+// centre would give its near side's rays the plaque's level too.
 // Pass 3, calcium sections, with the scan's PSF sigma s: the CT around every run of
 // consecutive sections holding calcium (a box reaching each section's rays from any
 // origin within r_local, and 5 s beyond; a run longer than 6 mm in boxes of up to 6 mm
@@ -85,7 +89,7 @@ struct CrossSectionParams {
   bool calcium_deblur_3d = false;  // pass 3: the CT around each run of calcium sections deblurred in 3D, not each plane in 2D
   bool local_half_edge = false;  // pass 3, sections without calcium: edge rays end at (L + b) / 2, the PSF's tail added
   // Pass 3, local half edge: a ray ending inside plaque_ray_fraction of r_local has
-  // plaque_hu as its background (0: every ray its own lowest point).
+  // plaque_hu as its background (plaque_ray_fraction 0: every ray its own lowest point).
   double plaque_hu = 0, plaque_ray_fraction = 0;
 };
 

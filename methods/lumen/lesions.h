@@ -79,7 +79,8 @@ std::vector<uint8_t> junction_zone(const Branch& b, const std::vector<CrossSecti
 
 // `excluded_start_mm`: the branch's first mm lie inside (or next to) its parent's lumen;
 // `junction`: per point, 1 where it does not fit the reference (junction_zone; without
-// masks, a side branch's radius + margin around where it leaves);
+// masks, a side branch's radius + margin around where it leaves), kCornerPoint where it is
+// not measured at all (a turning junction's corner);
 // `psf_sigma_mm`: the along-arc blur to undo (0: none).
 BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections, double excluded_start_mm,
                              const std::vector<uint8_t>& junction, const LesionParams& p, double psf_sigma_mm);

@@ -3,6 +3,7 @@
 // not a vessel that runs alongside, and its gap holds plaque, not fat.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -286,42 +287,46 @@ TEST_CASE("a cross-section's normal follows the vessel's axis through an eccentr
 
 TEST_CASE("a branch that turns through a junction into another vessel is found; one that runs straight through is not",
           "[lumen][centreline]") {
-  // A polyline branch sampled every 0.25 mm: 10 mm along +x to J = (10, 0, 0), then 10 mm
-  // along `out`; a child from J along `side`.
-  auto branch = [](const Vec& out) {
-    Branch b;
-    double s = 0;
-    for (int k = 0; k <= 40; ++k, s += 0.25) b.points.push_back({{0.25 * k, 0, 0}, {1, 0, 0}, 1.0, s});
-    for (int k = 1; k <= 40; ++k, s += 0.25)
-      b.points.push_back({{10 + 0.25 * k * out[0], 0.25 * k * out[1], 0.25 * k * out[2]}, out, 1.0, s});
-    return b;
+  // A polyline branch sampled every 0.25 mm: `before` mm along +x to J = (0, 0, 0), then
+  // 10 mm along `out`; a child of 10 mm from J along `side`.
+  auto line = [](const Vec& from, const Vec& dir, double length, double s0, bool skip_first) {
+    std::vector<CentrelinePoint> pts;
+    for (int k = skip_first ? 1 : 0; k * 0.25 <= length + 1e-9; ++k)
+      pts.push_back({{from[0] + 0.25 * k * dir[0], from[1] + 0.25 * k * dir[1], from[2] + 0.25 * k * dir[2]}, dir, 1.0,
+                     s0 + 0.25 * k});
+    return pts;
   };
-  auto tree = [&](const Vec& out, const Vec& side) {
+  auto tree = [&](const Vec& out, const Vec& side, double before = 10) {
     CentrelineTree t;
-    t.branches.push_back(branch(out));
+    Branch parent;
+    parent.points = line({-before, 0, 0}, {1, 0, 0}, before, 0, false);
+    for (const auto& p : line({0, 0, 0}, out, 10, before, true)) parent.points.push_back(p);
     Branch child;
     child.id = 1;
     child.parent = 0;
-    child.parent_point = 40;
-    for (int k = 0; k <= 40; ++k)
-      child.points.push_back({{10 + 0.25 * k * side[0], 0.25 * k * side[1], 0.25 * k * side[2]}, side, 1.0, 0.25 * k});
-    t.branches.push_back(child);
+    child.parent_point = static_cast<int>(std::lround(before / 0.25));
+    child.points = line({0, 0, 0}, side, 10, 0, false);
+    t.branches = {parent, child};
     return t;
   };
-  const double c = std::cos(M_PI / 3), s = std::sin(M_PI / 3);
+  auto dir = [](double deg) { return Vec{std::cos(deg * M_PI / 180), std::sin(deg * M_PI / 180), 0}; };
   // The branch turns 60 degrees into the side vessel; the child continues straight.
-  const auto turning = turning_junctions(tree({c, s, 0}, {1, 0, 0}), 2.0);
+  const auto turning = turning_junctions(tree(dir(60), dir(0)), 2.0);
   REQUIRE(turning.size() == 1);
   CHECK(turning[0].first == 0);
   CHECK(turning[0].second == 40);
   // The branch runs straight on; the child leaves at 60 degrees (or at 90).
-  CHECK(turning_junctions(tree({1, 0, 0}, {c, s, 0}), 2.0).empty());
-  CHECK(turning_junctions(tree({1, 0, 0}, {0, 0, 1}), 2.0).empty());
+  CHECK(turning_junctions(tree(dir(0), dir(60)), 2.0).empty());
+  CHECK(turning_junctions(tree(dir(0), {0, 0, 1}), 2.0).empty());
   // A bend of 30 degrees at J with the child leaving at 80 degrees the other way: the
   // branch's own arms are still the most nearly opposite pair.
-  CHECK(turning_junctions(tree({std::cos(M_PI / 6), std::sin(M_PI / 6), 0}, {std::cos(-4 * M_PI / 9), std::sin(-4 * M_PI / 9), 0}), 2.0).empty());
-  // The branch's own arm behind J shorter than arm_mm but over half of it: still decided;
-  // under half: nothing to decide.
-  CHECK(turning_junctions(tree({c, s, 0}, {1, 0, 0}), 12.0).size() == 1);
-  CHECK(turning_junctions(tree({c, s, 0}, {1, 0, 0}), 24.0).empty());
+  CHECK(turning_junctions(tree(dir(30), dir(-80)), 2.0).empty());
+  // A bend of 20 degrees with the child straighter on (10 degrees the other way): the
+  // child is the more nearly straight continuation, but a bend under 30 degrees is the
+  // branch's own vessel (an LM whose LCX leaves a little straighter than its LAD).
+  CHECK(turning_junctions(tree(dir(20), dir(-10)), 2.0).empty());
+  CHECK(turning_junctions(tree(dir(40), dir(-10)), 2.0).size() == 1);
+  // The branch's arm behind J: 1.5 mm of a 2 mm arm still decides, 0.75 mm does not.
+  CHECK(turning_junctions(tree(dir(60), dir(0), 1.5), 2.0).size() == 1);
+  CHECK(turning_junctions(tree(dir(60), dir(0), 0.75), 2.0).empty());
 }

@@ -243,19 +243,22 @@ TEST_CASE("a ray that ends well inside the vessel's radius has the plaque's leve
   CHECK(diameter_at(ro, -100, fraction) == diameter_at(ro, -100, 0));
   // Plaque of 30-60 HU around lumens of 1.04 and 1.30 mm. The fat's level reads them
   // wide (45 HU: 1.13 and 1.41 mm, when written); the plaque's level reads them narrower,
-  // and at this low contrast a little narrow (0.95 and 1.16 mm): the fat beyond a plaque
-  // thinner than two PSF sigmas pulls the profile below (L + plaque_hu) / 2 early. A
-  // lumen whose blurred peak stays under that level keeps the fat's reading (30 HU,
-  // 1.04 mm).
+  // and at this low contrast a little narrow (45 HU: 0.95 and 1.16 mm): the fat beyond a
+  // plaque thinner than two PSF sigmas pulls the profile below (L + plaque_hu) / 2 early.
   for (double plaque : {30.0, 45.0, 60.0})
     for (double rl : {0.52, 0.65}) {
       const double fat = diameter_at(rl, plaque, 0), level = diameter_at(rl, plaque, fraction);
       CAPTURE(plaque, rl, fat, level);
-      CHECK(level <= fat);
-      CHECK(std::abs(level - 2 * rl) <= 0.18);
+      CHECK(fat > 2 * rl + 0.05);
+      if (plaque == 30 && rl == 0.52) {
+        // Darker plaque adds less to the blurred peak of this small lumen, which then
+        // stays under (L + 50) / 2: the ray keeps its own background.
+        CHECK(level == fat);
+        continue;
+      }
+      CHECK(level < fat - 0.1);
+      CHECK(level > 2 * rl - 0.18);
     }
-  CHECK(diameter_at(0.52, 45, fraction) < diameter_at(0.52, 45, 0) - 0.1);
-  CHECK(diameter_at(0.65, 45, fraction) < diameter_at(0.65, 45, 0) - 0.1);
   // The rule assumes plaque: a lumen narrowed by fat-dark plaque (-100 HU) reads
   // narrower with it than without (the price of the prior; docs/lumen-profile.md).
   CHECK(diameter_at(0.65, -100, fraction) < diameter_at(0.65, -100, 0));

@@ -168,3 +168,28 @@ TEST_CASE("a short LM with a lesion at its root fits its reference to the health
   CHECK(lesions[0].degree == Approx(0.5).margin(0.05));
   CHECK(lesions[0].significant);
 }
+
+TEST_CASE("a turning junction's corner points are not measured and hold no lesion", "[lumen]") {
+  // A 3 mm vessel whose sections at 12.5-17.5 mm read up to 50 % narrow (a corner's cut
+  // walls, or anything else): marked kCornerPoint there, those points are not measured, their
+  // degree is 0, no lesion is listed, and the reference is fitted without them.
+  const auto d = [](double s) { return 3.0 * (1 - narrowing(s, 12.5, 17.5, 0.5)); };
+  Profile pr = straight_branch(30, 0.25, d);
+  std::vector<uint8_t> junction(pr.branch.points.size(), 0);
+  for (size_t k = 0; k < junction.size(); ++k)
+    if (std::abs(pr.branch.points[k].arc_mm - 15) <= 2.5) junction[k] = kCornerPoint;
+  const BranchProfile marked = branch_profile(pr.branch, pr.sections, 0, junction, params(), 0);
+  for (size_t k = 0; k < junction.size(); ++k) {
+    if (!junction[k]) continue;
+    CHECK(marked.measurable[k] == 0);
+    CHECK(marked.degree[k] == 0);
+  }
+  CHECK(find_lesions(pr.branch, marked, params()).empty());
+  for (size_t k = 0; k < junction.size(); ++k)
+    if (marked.measurable[k]) CHECK(marked.reference_mm[k] == Approx(3.0).margin(0.03));
+  // Without the marks the same profile holds its 50 % lesion.
+  const BranchProfile plain = branch_profile(pr.branch, pr.sections, 0, {}, params(), 0);
+  const auto lesions = find_lesions(pr.branch, plain, params());
+  REQUIRE(lesions.size() == 1);
+  CHECK(lesions[0].degree == Approx(0.5).margin(0.03));
+}
