@@ -3,13 +3,13 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <optional>
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <queue>
-#include <utility>
 #include <stdexcept>
+#include <utility>
 
 #include "framework/volume/distance_transform.h"
 #include "methods/lumen/coronary_mask.h"

@@ -31,6 +31,15 @@ double median_diameter(const std::vector<CrossSection>& cs) {
   return d[d.size() / 2];
 }
 
+// A vessel of radius ro along x in -100 HU fat, narrowed over 4 mm around x = 12.6 mm to
+// a lumen of radius rl by plaque of plaque_hu; blood 356 HU, 0.4 mm voxels, PSF psf.
+Volume<float> narrowed_in_plaque(double ro, double rl, double plaque_hu, double psf) {
+  return straight_scene(0.4, [&](double x, double y, double z) {
+    const double d = std::hypot(y, z);
+    return d < (std::abs(x - 12.6) < 2 ? rl : ro) ? 356.0 : d < ro ? plaque_hu : -100.0;
+  }, psf);
+}
+
 }  // namespace
 
 TEST_CASE("a tube in fat, beside a myocardium, and against calcium: the lumen diameter by area", "[lumen][section]") {
@@ -172,10 +181,7 @@ TEST_CASE("with the scan's PSF a ray ends at its local half level: a plaque thin
   p.plaque_ray_fraction = 0;  // the half edge alone (the plaque level: the next test)
   const double ro = 1.3, psf = 0.4;
   auto diameter_at = [&](double rl, double plaque_hu, bool local) {
-    auto v = straight_scene(0.4, [&](double x, double y, double z) {
-      const double d = std::hypot(y, z);
-      return d < (std::abs(x - 12.6) < 2 ? rl : ro) ? 356.0 : d < ro ? plaque_hu : -100.0;
-    }, psf);
+    const auto v = narrowed_in_plaque(ro, rl, plaque_hu, psf);
     const Branch b = axis_branch(v, ro);
     auto cs = measure_cross_sections(v, b, p);
     if (local) remeasure_sections(v, b, p, psf, {}, cs);
@@ -228,10 +234,7 @@ TEST_CASE("a ray that ends well inside the vessel's radius has the plaque's leve
   REQUIRE(p.plaque_ray_fraction > 0);
   const double ro = 1.3, psf = 0.4, fraction = p.plaque_ray_fraction;
   auto diameter_at = [&](double rl, double plaque_hu, double f) {
-    auto v = straight_scene(0.4, [&](double x, double y, double z) {
-      const double d = std::hypot(y, z);
-      return d < (std::abs(x - 12.6) < 2 ? rl : ro) ? 356.0 : d < ro ? plaque_hu : -100.0;
-    }, psf);
+    const auto v = narrowed_in_plaque(ro, rl, plaque_hu, psf);
     const Branch b = axis_branch(v, ro);
     p.plaque_ray_fraction = f;
     auto cs = measure_cross_sections(v, b, p);
