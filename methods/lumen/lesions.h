@@ -86,8 +86,11 @@ BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections
                              const std::vector<uint8_t>& junction, const LesionParams& p, double psf_sigma_mm);
 
 // The scan's PSF sigma from the 75 %-25 % edge widths of its cross-sections (their
-// median; 0 when fewer than 20 sections have one).
-double psf_sigma_from_sections(const std::vector<std::vector<CrossSection>>& sections);
+// median; 0 when fewer than 20 sections have one). Only sections whose centre stands at
+// least `min_contrast_hu` above their background count: the tree holds the noise's
+// fragments in tissue too (dropped later as not coronaries), and their "edges" are the
+// noise's own, a fraction of the PSF's width.
+double psf_sigma_from_sections(const std::vector<std::vector<CrossSection>>& sections, double min_contrast_hu);
 
 // Per point of a branch, its centre-to-background contrast (HU), the running median over
 // +-1 mm of its sections' centre_hu - background_hu (min(points, sections) values).

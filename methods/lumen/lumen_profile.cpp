@@ -285,7 +285,9 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
     sections[b] = measure_cross_sections(ct, r.tree.branches[b], p.cross_section, neighbours[b]);
   });
   // The along-arc blur to undo: declared, or the scan's own from its edges.
-  r.psf_sigma_mm = p.lesions.psf_sigma_mm >= 0 ? p.lesions.psf_sigma_mm : psf_sigma_from_sections(sections);
+  r.psf_sigma_mm = p.lesions.psf_sigma_mm >= 0
+                       ? p.lesions.psf_sigma_mm
+                       : psf_sigma_from_sections(sections, p.min_contrast_fraction * (r.model.lumen_hu - r.model.tissue_hu));
   tbb::parallel_for(size_t{0}, nb, [&](size_t b) {
     remeasure_sections(ct, r.tree.branches[b], p.cross_section, r.psf_sigma_mm, neighbours[b], sections[b]);
   });

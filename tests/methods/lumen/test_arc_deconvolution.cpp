@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "framework/registry/registry.h"
 #include "methods/lumen/arc_deconvolution.h"
@@ -97,10 +98,42 @@ TEST_CASE("the PSF sigma from a blurred tube's edges", "[lumen][deconvolution]")
     const Volume<float> v =
         test::straight_scene(h, [](double, double y, double z) { return std::hypot(y, z) < 1.6 ? 400.0 : -100.0; }, blur);
     const Branch b = test::axis_branch(v, 1.6);
-    const double sigma = psf_sigma_from_sections({measure_cross_sections(v, b, p.cross_section)});
+    const double sigma = psf_sigma_from_sections({measure_cross_sections(v, b, p.cross_section)}, 250.0);
     // The effective blur: the PSF with the voxel's box and the linear interpolation's
     // tent (variance h^2 / 12 + h^2 / 6).
     const double effective = std::sqrt(blur * blur + h * h / 4);
     CHECK(sigma == Approx(effective).epsilon(0.12));
   }
+}
+
+TEST_CASE("the noise's fragments in tissue do not set the PSF sigma", "[lumen][deconvolution]") {
+  // A tree holds fragments of tissue whose noise crossed the lumen threshold; they are
+  // dropped as not coronaries only later. Their sections' "edges" are the noise's
+  // correlation length: counted, they outnumber the vessel's and shrink the PSF.
+  const auto p = LumenProfileParams::from(Registry::instance().resolve(PluginKind::Measure, "lumen_profile", {}));
+  const double h = 0.35, blur = 0.45;
+  const Volume<float> tube =
+      test::straight_scene(h, [](double, double y, double z) { return std::hypot(y, z) < 1.6 ? 400.0 : -100.0; }, blur);
+  // Myocardium (100 HU) with 0.3 mm correlated noise, one draw per fragment.
+  auto tissue = [&](unsigned seed) {
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> noise(0.0, 60.0);
+    Volume<float> v(tube.geometry());
+    for (float& x : v) x = static_cast<float>(100.0 + noise(rng));
+    gaussian_blur(v, 0.3);
+    return v;
+  };
+  std::vector<std::vector<CrossSection>> sections{measure_cross_sections(tube, test::axis_branch(tube, 1.6), p.cross_section)};
+  const double alone = psf_sigma_from_sections(sections, 0.0);
+  for (unsigned seed = 1; seed <= 6; ++seed) {  // six fragments for the one vessel
+    const Volume<float> v = tissue(seed);
+    sections.push_back(measure_cross_sections(v, test::axis_branch(v, 0.6), p.cross_section));
+  }
+  size_t fragment_widths = 0;
+  for (size_t b = 1; b < sections.size(); ++b)
+    for (const CrossSection& cs : sections[b]) fragment_widths += cs.edge_width_mm > 0;
+  REQUIRE(fragment_widths > sections[0].size());  // the fragments hold the median
+  CHECK(psf_sigma_from_sections(sections, 0.0) < 0.8 * alone);
+  // Half the scan's 500 HU contrast, as the coronary test takes it (min_contrast_fraction).
+  CHECK(psf_sigma_from_sections(sections, 250.0) == Approx(alone).epsilon(1e-12));
 }
