@@ -82,6 +82,10 @@ struct CentrelineTree {
   int bridges = 0;
 };
 
+// Each point's tangent: the unit chord between the points `tangent_half_mm` of arc
+// before and after it (one-sided at the ends; the points evenly spaced along the arc).
+void chord_tangents(std::vector<CentrelinePoint>& points, double tangent_half_mm);
+
 // `to_wide_mm` (may be empty): distance to the structures the coronaries leave (aorta),
 // for the roots. `ct` (may be null: no side bridges): the scan in HU.
 CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen, const Volume<float>& to_wide_mm,

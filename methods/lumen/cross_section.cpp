@@ -48,6 +48,9 @@ constexpr double kNeighbourHaloMm = 0.5;
 // branch's centreline than to the section's axis by this: the branch's first point lies
 // on the parent's axis, where the two distances tie.
 constexpr double kSplitMarginMm = 0.1;
+// lumen_centred_branch: the centroid offsets are smoothed along the arc over this
+// (Gaussian sigma): a section's centroid moves with the noise, a lumen's axis does not.
+constexpr double kCentroidSmoothMm = 1.0;
 
 // The cross-section grid at a centreline point: (2m+1)^2 samples every h mm over
 // [-radius, radius]^2 (the ring and core levels).
@@ -83,6 +86,14 @@ std::vector<double> running_quantile(const std::vector<double>& values, const st
 }
 
 namespace {
+
+// A section's local vessel radius r_local: the 0.75 quantile of the centreline's radii
+// (distance to the mask's border) within 4 mm of arc.
+std::vector<double> local_radii(const Branch& branch, size_t n) {
+  std::vector<double> arc(n), radius(n);
+  for (size_t k = 0; k < n; ++k) arc[k] = branch.points[k].arc_mm, radius[k] = branch.points[k].radius_mm;
+  return running_quantile(radius, arc, 4.0, 0.75);
+}
 
 // `sample(x)`: the image at a patient-frame point (the CT, or a deblurred plane image).
 SampledDisc sample_disc(const auto& sample, const CentrelinePoint& cp, double radius, double h) {
@@ -423,11 +434,12 @@ void measure_rays(const auto& sample, const auto& values, bool one_image, const 
       if ((c[0] - x) * (c[0] - x) + (c[1] - y) * (c[1] - y) <= rim2) return true;
     return false;
   };
-  double area = 0;
+  double area = 0, moment_u = 0, moment_w = 0, mass = 0;
   int kept = 0;
   for (int j = 0; j < nr; ++j) {
     if (masked[j]) continue;
     ++kept;
+    const double cos_t = std::cos(2 * M_PI * j / nr), sin_t = std::sin(2 * M_PI * j / nr);
     bool holds_calcium = false;
     for (int i = 0; i < f.m; ++i) {
       const double lo = std::max(0.0, (i - 0.5) * h), hi = std::min(limit[j], (i + 0.5) * h);
@@ -435,7 +447,9 @@ void measure_rays(const auto& sample, const auto& values, bool one_image, const 
       if (fv.smooth(j, i) >= C) holds_calcium = true;
       if (w <= 0) continue;
       if (!calcium.empty() && fv.smooth(j, i) < L && in_rim(j, i)) continue;
-      area += std::clamp((fv.raw(j, i) - b[j]) / std::max(L - b[j], 1.0), -0.5, 1.0) * w;
+      const double part = std::clamp((fv.raw(j, i) - b[j]) / std::max(L - b[j], 1.0), -0.5, 1.0) * w;
+      area += part;
+      if (part > 0) mass += part, moment_u += part * i * h * cos_t, moment_w += part * i * h * sin_t;
     }
     area += tail[j];
     if (holds_calcium)  // the calcium area, for the plaque class: its bright region as scanned
@@ -443,6 +457,9 @@ void measure_rays(const auto& sample, const auto& values, bool one_image, const 
         if (fv.smooth(j, i) >= bright_hu) cs.calcium_mm2 += std::max(0.125 * h, i * h) * h * dtheta;
   }
   cs.masked_share = 1.0 - double(kept) / nr;
+  cs.has_centroid = kept == nr && mass > 0;
+  if (cs.has_centroid)
+    for (int a = 0; a < 3; ++a) cs.centroid_mm[a] = cp.position_mm[a] + (moment_u * f.u[a] + moment_w * f.w[a]) / mass;
   std::vector<double> widths;
   for (int j = 0; j < nr; ++j)
     if (!masked[j] && edge_width[j] > 0) widths.push_back(edge_width[j]);
@@ -459,9 +476,9 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
                                                  const CrossSectionParams& p,
                                                  const std::vector<NeighbourLumen>& neighbours) {
   const size_t n = branch.points.size();
-  std::vector<double> arc(n), radius(n);
-  for (size_t k = 0; k < n; ++k) arc[k] = branch.points[k].arc_mm, radius[k] = branch.points[k].radius_mm;
-  const std::vector<double> r_local = running_quantile(radius, arc, 4.0, 0.75);
+  std::vector<double> arc(n);
+  for (size_t k = 0; k < n; ++k) arc[k] = branch.points[k].arc_mm;
+  const std::vector<double> r_local = local_radii(branch, n);
   const auto on_ct = [&ct](const Vec& x) { return static_cast<double>(sample_linear(ct, x)); };
 
   // Pass 1: ring and core levels per point.
@@ -563,13 +580,63 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
   return out;
 }
 
+namespace {
+
+// A point of a section's lumen: at least its half level between blood and background,
+// and below its calcium.
+bool in_lumen(const Volume<float>& ct, const CrossSection& cs, const Vec& x) {
+  const double v = sample_linear(ct, x);
+  return v >= 0.5 * (cs.lumen_hu + cs.background_hu) && v < cs.calcium_hu;
+}
+
+}  // namespace
+
+Branch lumen_centred_branch(const Volume<float>& ct, const Branch& b, const std::vector<CrossSection>& sections,
+                            double tangent_mm) {
+  Branch out = b;
+  const size_t n = std::min(b.points.size(), sections.size());
+  std::vector<std::array<double, 3>> offset(n, {0, 0, 0});
+  std::vector<uint8_t> valid(n, 0);
+  std::vector<double> arc(n);
+  for (size_t k = 0; k < n; ++k) arc[k] = b.points[k].arc_mm;
+  const std::vector<double> r_local = local_radii(b, n);
+  for (size_t k = 0; k < n; ++k) {
+    if (!sections[k].has_centroid) continue;
+    const auto& c = sections[k].centroid_mm;
+    const auto& x = b.points[k].position_mm;
+    offset[k] = {c[0] - x[0], c[1] - x[1], c[2] - x[2]};
+    const double d = std::sqrt(offset[k][0] * offset[k][0] + offset[k][1] * offset[k][1] + offset[k][2] * offset[k][2]);
+    valid[k] = d <= std::max(r_local[k], 0.5) && in_lumen(ct, sections[k], c);
+  }
+  size_t lo = 0, hi = 0;  // the points within 3 sigmas of arc (sorted by arc)
+  for (size_t k = 0; k < n; ++k) {
+    while (lo < n && arc[lo] < arc[k] - 3 * kCentroidSmoothMm) ++lo;
+    while (hi < n && arc[hi] <= arc[k] + 3 * kCentroidSmoothMm) ++hi;
+    std::array<double, 3> acc{0, 0, 0};
+    double wsum = 0;
+    for (size_t j = lo; j < hi; ++j) {
+      const double da = arc[j] - arc[k];
+      if (!valid[j]) continue;
+      const double w = std::exp(-0.5 * da * da / (kCentroidSmoothMm * kCentroidSmoothMm));
+      for (int a = 0; a < 3; ++a) acc[a] += w * offset[j][a];
+      wsum += w;
+    }
+    if (wsum <= 0) continue;
+    std::array<double, 3> x = b.points[k].position_mm;
+    for (int a = 0; a < 3; ++a) x[a] += acc[a] / wsum;
+    if (in_lumen(ct, sections[k], x)) out.points[k].position_mm = x;
+  }
+  chord_tangents(out.points, tangent_mm);
+  return out;
+}
+
 void remeasure_sections(const Volume<float>& ct, const Branch& branch, const CrossSectionParams& p, double psf_sigma_mm,
                         const std::vector<NeighbourLumen>& neighbours, std::vector<CrossSection>& sections) {
   if (psf_sigma_mm <= 0) return;
   const size_t n = std::min(branch.points.size(), sections.size());
-  std::vector<double> arc(n), radius(n);
-  for (size_t k = 0; k < n; ++k) arc[k] = branch.points[k].arc_mm, radius[k] = branch.points[k].radius_mm;
-  const std::vector<double> r_local = running_quantile(radius, arc, 4.0, 0.75);
+  std::vector<double> arc(n);
+  for (size_t k = 0; k < n; ++k) arc[k] = branch.points[k].arc_mm;
+  const std::vector<double> r_local = local_radii(branch, n);
   const auto on_ct = [&ct](const Vec& x) { return static_cast<double>(sample_linear(ct, x)); };
   // Calcium sections deblurred in 3D: each run of them gets one region of the CT around
   // it, deblurred once (volume_deconvolution.h); region[k] is the run's for section k.

@@ -103,6 +103,10 @@ struct CrossSection {
   double disc_radius_mm = 0;
   double masked_share = 0;      // of the rays, run into a neighbouring branch's lumen
   double edge_width_mm = 0;     // median 75 %-25 % width of the rays' edges (0: under half of the rays have one)
+  // The centroid of the lumen fraction the area integrates (patient frame, mm); only when
+  // no ray is masked (a masked side would pull it away).
+  bool has_centroid = false;
+  std::array<double, 3> centroid_mm{};
 };
 
 // Another branch's lumen near this one (the parent at a side branch's origin, a child
@@ -122,6 +126,17 @@ struct NeighbourLumen {
 std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const Branch& branch,
                                                  const CrossSectionParams& p,
                                                  const std::vector<NeighbourLumen>& neighbours = {});
+
+// The branch cut about its lumen, for pass 3 (lumen_centred_sections): each point moved
+// by its sections' centroid offsets (CrossSection::centroid_mm) smoothed along the arc
+// (Gaussian, 1 mm, over the sections that have one; a centroid farther than the local
+// radius r_local, or 0.5 mm, or not in the lumen, is not one), the normals the chord of
+// the moved points over tangent_mm (centreline_tree.h); a point that would leave the
+// lumen stays. In the lumen: the CT at least the section's half level (L + B) / 2 and
+// below its calcium level. A centreline that reaches a vessel from its wall, as a root
+// does through an ostium's funnel, tilts the sections it cuts there.
+Branch lumen_centred_branch(const Volume<float>& ct, const Branch& branch, const std::vector<CrossSection>& sections,
+                            double tangent_mm);
 
 // Pass 3, once the scan's PSF sigma is known (arc_deconvolution.h); the levels stay:
 // - every section that holds calcium is measured again, its rays cast in the CT around

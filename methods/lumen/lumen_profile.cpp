@@ -13,6 +13,7 @@
 namespace stenomap {
 namespace {
 
+
 using Vec = std::array<double, 3>;
 
 double distance(const Vec& a, const Vec& b) {
@@ -146,6 +147,7 @@ LumenProfileParams LumenProfileParams::from(const ParamSet& s) {
                s.get_float("end_margin_mm"),       s.get_float("T_constrict"),  s.get_float("max_masked_share"),
                s.get_float("psf_sigma_mm"),        static_cast<int>(s.get_int("deblur_iterations"))};
   p.junction_corners = s.get_bool("junction_corners");
+  p.lumen_centred_sections = s.get_bool("lumen_centred_sections");
   p.min_contrast_fraction = s.get_float("min_contrast_fraction");
   p.side_bridge_fraction = s.get_float("side_bridge_fraction");
   p.side_bridge_gap_fraction = s.get_float("side_bridge_gap_fraction");
@@ -194,6 +196,7 @@ ParamSchema lumen_profile_params() {
       bool_param("local_half_edge", true, "once the scan's PSF is known, the sections without calcium are measured again: a ray that ends at an edge and starts above the half level between blood and its own background ends where it first falls below it, and the tail of a disc blurred by the PSF is added beyond (else at the background's lowest point within edge_margin_mm, which lies in the fat beyond a plaque thinner than that, and the plaque between counts in part as lumen)"),
       float_param("plaque_hu", 50, -200, 300, "HU", "non-calcified plaque's level (a prior: fibro-fatty plaque is reported at roughly 30-130 HU), the background of a ray that ends inside plaque_ray_fraction of the local vessel radius: a plaque thinner than the blur does not show its own level, and the fat beyond it would put the half level outside the lumen (a ray keeps its own background when that is brighter, when plaque_hu lies within 0.25 of the contrast below the lumen level, or when the ray starts below the new half level)"),
       float_param("plaque_ray_fraction", 0.7, 0, 1, "", "local half edge: a ray whose half edge lies inside this share of the local vessel radius crosses plaque, and its background is plaque_hu (0: every ray's background is its own lowest point)"),
+      bool_param("lumen_centred_sections", true, "the PSF pass cuts each section through the first pass's lumen centroid (the offsets smoothed along the arc over 1 mm; a centroid or a moved point outside the lumen is not used), its normal the chord of the moved points over tangent_mm: a centreline that reaches a vessel from its wall, as a root does through an ostium's funnel, tilts the sections it cuts there, and a tilted section through a short stenosis holds its wider parts"),
       bool_param("junction_corners", true, "a branch that turns at a junction from one vessel into another (of the three arms there its own two are not the most nearly opposite pair: a tree traced from a distal root) and bends there by at least 30 degrees is not measured within 2 mm of the junction where its rays reach the other vessels (with mask_neighbours only): its sections cut the corner's walls and read narrow"),
       bool_param("calcium_recentre", true, "a cross-section holding calcium casts its rays from the lumen's own centre (the sample deepest inside the blood-level band), not from the centreline point"),
       float_param("bright_factor", 0.1, 0.02, 2, "", "smoothed samples above lumen + factor (lumen - background) are calcium blooming or another bright structure, not lumen"),
@@ -289,7 +292,9 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
                        ? p.lesions.psf_sigma_mm
                        : psf_sigma_from_sections(sections, p.min_contrast_fraction * (r.model.lumen_hu - r.model.tissue_hu));
   tbb::parallel_for(size_t{0}, nb, [&](size_t b) {
-    remeasure_sections(ct, r.tree.branches[b], p.cross_section, r.psf_sigma_mm, neighbours[b], sections[b]);
+    const Branch& br = r.tree.branches[b];
+    remeasure_sections(ct, p.lumen_centred_sections ? lumen_centred_branch(ct, br, sections[b], p.centrelines.tangent_mm) : br,
+                       p.cross_section, r.psf_sigma_mm, neighbours[b], sections[b]);
   });
   // With the neighbours' lumens masked, the junction is where they are: the sections
   // whose rays reach one, and the blur beside them.

@@ -305,3 +305,53 @@ TEST_CASE("noise's brightest speck in a thin vessel is not calcium; a calcificat
   CHECK(calcium >= 6);  // 1.5 mm of arc, and more by the blur
   CHECK(cs[cs.size() / 2].holds_calcium);
 }
+
+TEST_CASE("sections cut about the lumen's centroids: a centreline that reaches the vessel from its wall tilts them no more", "[lumen][section]") {
+  // A straight 3.2 mm tube along x; the centreline starts 1 mm off its axis and reaches it
+  // 4 mm later, as a root does through an ostium's funnel: its chords tilt the sections
+  // there. The lumen in a tilted plane is an ellipse about the axis, so the sections'
+  // centroids lie on the axis.
+  const double r = 1.6;
+  const Volume<float> v = straight_scene(0.4, [&](double, double y, double z) { return std::hypot(y, z) < r ? 400.0 : -100.0; });
+  Branch b;
+  for (double x = 2; x <= 23 + 1e-9; x += 0.25) {
+    CentrelinePoint cp;
+    cp.position_mm = {x, std::max(0.0, 1.0 - (x - 2) / 4), 0};
+    cp.radius_mm = r;
+    cp.arc_mm = b.points.empty() ? 0.0 : b.points.back().arc_mm + std::hypot(0.25, cp.position_mm[1] - b.points.back().position_mm[1]);
+    b.points.push_back(cp);
+  }
+  chord_tangents(b.points, 3.0);
+  const CrossSectionParams p = section_defaults();
+  const std::vector<CrossSection> first = measure_cross_sections(v, b, p);
+  const Branch centred = lumen_centred_branch(v, b, first, 3.0);
+  REQUIRE(centred.points.size() == b.points.size());
+  auto tilt_deg = [](const CentrelinePoint& cp) { return std::acos(std::min(1.0, std::abs(cp.tangent[0]))) * 180 / std::numbers::pi; };
+  const std::vector<CrossSection> again = measure_cross_sections(v, centred, p);
+  double worst_tilt = 0, worst_centred_tilt = 0, worst_offset = 0, widest = 0, widest_centred = 0;
+  for (size_t k = 0; k < b.points.size(); ++k) {
+    const double x = b.points[k].position_mm[0];
+    if (x < 3 || x > 8) continue;  // where the chords tilt, away from the volume's end
+    worst_tilt = std::max(worst_tilt, tilt_deg(b.points[k]));
+    worst_centred_tilt = std::max(worst_centred_tilt, tilt_deg(centred.points[k]));
+    worst_offset = std::max(worst_offset, std::hypot(centred.points[k].position_mm[1], centred.points[k].position_mm[2]));
+    widest = std::max(widest, 2 * std::sqrt(first[k].area_mm2 / std::numbers::pi));
+    widest_centred = std::max(widest_centred, 2 * std::sqrt(again[k].area_mm2 / std::numbers::pi));
+  }
+  const double healthy = 2 * std::sqrt(again[b.points.size() / 2].area_mm2 / std::numbers::pi);  // at x = 12.5, on the axis
+  CAPTURE(worst_tilt, worst_centred_tilt, worst_offset, widest, widest_centred, healthy);
+  CHECK(worst_tilt > 10);  // the premise: the centreline's own chords tilt the sections
+  // The offsets' Gaussian mean rounds the approach's end (x = 6) and, one-sided, leaves
+  // under 0.1 mm of it at the branch's start: the chords there tilt by under 4 degrees.
+  CHECK(worst_centred_tilt < 4);
+  CHECK(worst_offset < 0.12);
+  // The tilted sections read the tube wider; about the lumen they read as on the axis.
+  CHECK(widest > healthy * 1.004);
+  CHECK(widest_centred == Approx(healthy).epsilon(0.002));
+  // On the axis already, the sections stay where they are.
+  for (size_t k = 0; k < b.points.size(); ++k)
+    if (b.points[k].position_mm[0] > 10 && b.points[k].position_mm[0] < 20) {
+      CHECK(std::hypot(centred.points[k].position_mm[1], centred.points[k].position_mm[2]) < 0.02);
+      CHECK(tilt_deg(centred.points[k]) < 0.5);
+    }
+}
