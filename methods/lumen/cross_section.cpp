@@ -48,9 +48,6 @@ constexpr double kNeighbourHaloMm = 0.5;
 // branch's centreline than to the section's axis by this: the branch's first point lies
 // on the parent's axis, where the two distances tie.
 constexpr double kSplitMarginMm = 0.1;
-// lumen_centred_branch: the centroid offsets are smoothed along the arc over this
-// (Gaussian sigma): a section's centroid moves with the noise, a lumen's axis does not.
-constexpr double kCentroidSmoothMm = 1.0;
 
 // The cross-section grid at a centreline point: (2m+1)^2 samples every h mm over
 // [-radius, radius]^2 (the ring and core levels).
@@ -85,15 +82,16 @@ std::vector<double> running_quantile(const std::vector<double>& values, const st
   return out;
 }
 
-namespace {
-
-// A section's local vessel radius r_local: the 0.75 quantile of the centreline's radii
-// (distance to the mask's border) within 4 mm of arc.
-std::vector<double> local_radii(const Branch& branch, size_t n) {
+std::vector<double> local_radii(const Branch& branch) {
+  const size_t n = branch.points.size();
   std::vector<double> arc(n), radius(n);
   for (size_t k = 0; k < n; ++k) arc[k] = branch.points[k].arc_mm, radius[k] = branch.points[k].radius_mm;
-  return running_quantile(radius, arc, 4.0, 0.75);
+  std::vector<double> r = running_quantile(radius, arc, 4.0, 0.75);
+  for (double& x : r) x = std::max(x, 0.5);
+  return r;
 }
+
+namespace {
 
 // `sample(x)`: the image at a patient-frame point (the CT, or a deblurred plane image).
 SampledDisc sample_disc(const auto& sample, const CentrelinePoint& cp, double radius, double h) {
@@ -478,7 +476,7 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
   const size_t n = branch.points.size();
   std::vector<double> arc(n);
   for (size_t k = 0; k < n; ++k) arc[k] = branch.points[k].arc_mm;
-  const std::vector<double> r_local = local_radii(branch, n);
+  const std::vector<double> r_local = local_radii(branch);
   const auto on_ct = [&ct](const Vec& x) { return static_cast<double>(sample_linear(ct, x)); };
 
   // Pass 1: ring and core levels per point.
@@ -486,7 +484,7 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
   std::vector<double> outer, inner, spread;
   std::vector<std::vector<double>> sector_outer(kSectors);
   for (size_t k = 0; k < n; ++k) {
-    const double r = std::max(r_local[k], 0.5);
+    const double r = r_local[k];
     const double R = r + p.disc_margin_mm, rc = std::min(0.5 * r, kCoreRadiusMm);
     const SampledDisc g = sample_disc(on_ct, branch.points[k], R + p.ring_mm, p.sample_mm);
     outer.clear();
@@ -539,7 +537,7 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
 
   // Pass 2: the area, ray by ray.
   auto measure = [&](size_t k, CrossSection& cs) {
-    const double r = std::max(r_local[k], 0.5);
+    const double r = r_local[k];
     measure_rays(on_ct, on_ct, true, branch.points[k], r, p, nearby_lumen(branch.points[k], r, p, neighbours), cs);
   };
   std::vector<CrossSection> out(n);
@@ -580,63 +578,16 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
   return out;
 }
 
-namespace {
-
-// A point of a section's lumen: at least its half level between blood and background,
-// and below its calcium.
-bool in_lumen(const Volume<float>& ct, const CrossSection& cs, const Vec& x) {
-  const double v = sample_linear(ct, x);
-  return v >= 0.5 * (cs.lumen_hu + cs.background_hu) && v < cs.calcium_hu;
-}
-
-}  // namespace
-
-Branch lumen_centred_branch(const Volume<float>& ct, const Branch& b, const std::vector<CrossSection>& sections,
-                            double tangent_mm) {
-  Branch out = b;
-  const size_t n = std::min(b.points.size(), sections.size());
-  std::vector<std::array<double, 3>> offset(n, {0, 0, 0});
-  std::vector<uint8_t> valid(n, 0);
-  std::vector<double> arc(n);
-  for (size_t k = 0; k < n; ++k) arc[k] = b.points[k].arc_mm;
-  const std::vector<double> r_local = local_radii(b, n);
-  for (size_t k = 0; k < n; ++k) {
-    if (!sections[k].has_centroid) continue;
-    const auto& c = sections[k].centroid_mm;
-    const auto& x = b.points[k].position_mm;
-    offset[k] = {c[0] - x[0], c[1] - x[1], c[2] - x[2]};
-    const double d = std::sqrt(offset[k][0] * offset[k][0] + offset[k][1] * offset[k][1] + offset[k][2] * offset[k][2]);
-    valid[k] = d <= std::max(r_local[k], 0.5) && in_lumen(ct, sections[k], c);
-  }
-  size_t lo = 0, hi = 0;  // the points within 3 sigmas of arc (sorted by arc)
-  for (size_t k = 0; k < n; ++k) {
-    while (lo < n && arc[lo] < arc[k] - 3 * kCentroidSmoothMm) ++lo;
-    while (hi < n && arc[hi] <= arc[k] + 3 * kCentroidSmoothMm) ++hi;
-    std::array<double, 3> acc{0, 0, 0};
-    double wsum = 0;
-    for (size_t j = lo; j < hi; ++j) {
-      const double da = arc[j] - arc[k];
-      if (!valid[j]) continue;
-      const double w = std::exp(-0.5 * da * da / (kCentroidSmoothMm * kCentroidSmoothMm));
-      for (int a = 0; a < 3; ++a) acc[a] += w * offset[j][a];
-      wsum += w;
-    }
-    if (wsum <= 0) continue;
-    std::array<double, 3> x = b.points[k].position_mm;
-    for (int a = 0; a < 3; ++a) x[a] += acc[a] / wsum;
-    if (in_lumen(ct, sections[k], x)) out.points[k].position_mm = x;
-  }
-  chord_tangents(out.points, tangent_mm);
-  return out;
-}
-
 void remeasure_sections(const Volume<float>& ct, const Branch& branch, const CrossSectionParams& p, double psf_sigma_mm,
-                        const std::vector<NeighbourLumen>& neighbours, std::vector<CrossSection>& sections) {
+                        const std::vector<NeighbourLumen>& neighbours, std::vector<CrossSection>& sections,
+                        const Branch* cut) {
   if (psf_sigma_mm <= 0) return;
   const size_t n = std::min(branch.points.size(), sections.size());
   std::vector<double> arc(n);
   for (size_t k = 0; k < n; ++k) arc[k] = branch.points[k].arc_mm;
-  const std::vector<double> r_local = local_radii(branch, n);
+  const std::vector<double> r_local = local_radii(branch);
+  // Where section k is cut: the lumen-centred point, or the branch's own.
+  auto at = [&](size_t k) -> const CentrelinePoint& { return cut ? cut->points[k] : branch.points[k]; };
   const auto on_ct = [&ct](const Vec& x) { return static_cast<double>(sample_linear(ct, x)); };
   // Calcium sections deblurred in 3D: each run of them gets one region of the CT around
   // it, deblurred once (volume_deconvolution.h); region[k] is the run's for section k.
@@ -662,8 +613,8 @@ void remeasure_sections(const Volume<float>& ct, const Branch& branch, const Cro
       double floor_hu = std::numeric_limits<double>::infinity();
       for (size_t q = k; q <= e; ++q) {
         const CrossSection& cs = sections[q];
-        const double pad = std::max(r_local[q], 0.5) + cs.disc_radius_mm + p.sample_mm + kRegionMarginSigmas * psf_sigma_mm;
-        const std::array<double, 3> c = geo.to_index(branch.points[q].position_mm);
+        const double pad = r_local[q] + cs.disc_radius_mm + p.sample_mm + kRegionMarginSigmas * psf_sigma_mm;
+        const std::array<double, 3> c = geo.to_index(at(q).position_mm);
         for (int a = 0; a < 3; ++a) {
           const double d = pad / geo.spacing[a] + 1;  // and the trilinear footprint
           lo[a] = std::min(lo[a], static_cast<int64_t>(std::floor(c[a] - d)));
@@ -678,14 +629,20 @@ void remeasure_sections(const Volume<float>& ct, const Branch& branch, const Cro
   }
   for (size_t k = 0; k < n; ++k) {
     CrossSection& cs = sections[k];
-    const CentrelinePoint& cp = branch.points[k];
-    const double r = std::max(r_local[k], 0.5);
+    const CentrelinePoint& cp = at(k);
+    const double r = r_local[k];
     if (!cs.holds_calcium) {
       if (!p.local_half_edge) continue;
       // The same rays, each ending at its local half level, the PSF's tail added.
       CrossSection again = cs;
       again.calcium_mm2 = 0;  // summed by measure_rays
       measure_rays(on_ct, on_ct, true, cp, r, p, nearby_lumen(cp, r, p, neighbours), again, psf_sigma_mm);
+      if (again.holds_calcium && cut) {  // the moved cut meets calcium the first pass did not: not deblurred, so not used
+        again = cs;
+        again.calcium_mm2 = 0;
+        const CentrelinePoint& own = branch.points[k];
+        measure_rays(on_ct, on_ct, true, own, r, p, nearby_lumen(own, r, p, neighbours), again, psf_sigma_mm);
+      }
       cs = again;
       continue;
     }

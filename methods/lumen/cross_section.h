@@ -103,8 +103,9 @@ struct CrossSection {
   double disc_radius_mm = 0;
   double masked_share = 0;      // of the rays, run into a neighbouring branch's lumen
   double edge_width_mm = 0;     // median 75 %-25 % width of the rays' edges (0: under half of the rays have one)
-  // The centroid of the lumen fraction the area integrates (patient frame, mm); only when
-  // no ray is masked (a masked side would pull it away).
+  // The centroid of the positive lumen fractions the area integrates, without the rays'
+  // blurred-disc tails (patient frame, mm); only when no ray is masked (a masked side
+  // would pull it away).
   bool has_centroid = false;
   std::array<double, 3> centroid_mm{};
 };
@@ -127,25 +128,24 @@ std::vector<CrossSection> measure_cross_sections(const Volume<float>& ct, const 
                                                  const CrossSectionParams& p,
                                                  const std::vector<NeighbourLumen>& neighbours = {});
 
-// The branch cut about its lumen, for pass 3 (lumen_centred_sections): each point moved
-// by its sections' centroid offsets (CrossSection::centroid_mm) smoothed along the arc
-// (Gaussian, 1 mm, over the sections that have one; a centroid farther than the local
-// radius r_local, or 0.5 mm, or not in the lumen, is not one), the normals the chord of
-// the moved points over tangent_mm (centreline_tree.h); a point that would leave the
-// lumen stays. In the lumen: the CT at least the section's half level (L + B) / 2 and
-// below its calcium level. A centreline that reaches a vessel from its wall, as a root
-// does through an ostium's funnel, tilts the sections it cuts there.
-Branch lumen_centred_branch(const Volume<float>& ct, const Branch& branch, const std::vector<CrossSection>& sections,
-                            double tangent_mm);
-
 // Pass 3, once the scan's PSF sigma is known (arc_deconvolution.h); the levels stay:
 // - every section that holds calcium is measured again, its rays cast in the CT around
 //   its run of calcium sections deblurred in 3D by Richardson-Lucy with that sigma
 //   (volume_deconvolution.h; calcium_deblur_3d), or in its plane image deblurred in 2D
 //   (section_deconvolution.h), when calcium_deblur_iterations > 0;
 // - every other section is measured again with the local half edge, when local_half_edge.
+// `cut` (may be null: the branch's own points): the points the sections are cut at, one
+// per branch point (lumen_centring.h); a section that held no calcium in the first pass
+// and whose cut there meets some is measured at the branch's own point (only calcium
+// found in the first pass is deblurred).
 void remeasure_sections(const Volume<float>& ct, const Branch& branch, const CrossSectionParams& p, double psf_sigma_mm,
-                        const std::vector<NeighbourLumen>& neighbours, std::vector<CrossSection>& sections);
+                        const std::vector<NeighbourLumen>& neighbours, std::vector<CrossSection>& sections,
+                        const Branch* cut = nullptr);
+
+// Each point's local vessel radius r_local: the 0.75 quantile of the centreline's radii
+// (its distance to the mask's border) within 4 mm of arc, at least 0.5 mm; the rays'
+// search reaches r_local + disc_margin_mm.
+std::vector<double> local_radii(const Branch& branch);
 
 // A robust statistic of `values` over the points within +-half_window_mm of each
 // point's arc; `q` in [0, 1] is the quantile (0.5: running median).

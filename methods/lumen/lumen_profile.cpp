@@ -8,11 +8,11 @@
 
 #include "framework/registry/registry.h"
 #include "framework/util/error.h"
+#include "methods/lumen/lumen_centring.h"
 #include "methods/measures/measure.h"
 
 namespace stenomap {
 namespace {
-
 
 using Vec = std::array<double, 3>;
 
@@ -80,14 +80,14 @@ void paint_lesion(Volume<float>& map, const Branch& b, const BranchProfile& pr, 
 constexpr double kVesselRunMm = 10.0;
 
 // A coronary is a bright tube in darker tissue: branches whose median contrast between
-// the centre and the surrounding ring is below `fraction` of the scan's lumen-tissue
-// contrast (soft tissue just above the threshold, the rims of chambers) are dropped,
+// the centre and the surrounding ring is below `needed` HU (min_contrast_fraction of the
+// scan's lumen-tissue contrast: soft tissue just above the threshold, the rims of
+// chambers) are dropped,
 // unless they run kVesselRunMm with that contrast (local_contrast, as in
 // trim_tissue_ends): in a low-contrast scan a root can lie in the myocardium's noise
 // and its branch run tens of mm through it before it reaches the vessel, whose tissue
 // start trim_tissue_ends then cuts. The dropped branches' children become roots.
-void drop_low_contrast(LumenProfileResult& r, double fraction) {
-  const double needed = fraction * (r.model.lumen_hu - r.model.tissue_hu);
+void drop_low_contrast(LumenProfileResult& r, double needed) {
   const size_t n = r.tree.branches.size();
   std::vector<int> new_id(n, -1);
   std::vector<Branch> kept;
@@ -196,7 +196,7 @@ ParamSchema lumen_profile_params() {
       bool_param("local_half_edge", true, "once the scan's PSF is known, the sections without calcium are measured again: a ray that ends at an edge and starts above the half level between blood and its own background ends where it first falls below it, and the tail of a disc blurred by the PSF is added beyond (else at the background's lowest point within edge_margin_mm, which lies in the fat beyond a plaque thinner than that, and the plaque between counts in part as lumen)"),
       float_param("plaque_hu", 50, -200, 300, "HU", "non-calcified plaque's level (a prior: fibro-fatty plaque is reported at roughly 30-130 HU), the background of a ray that ends inside plaque_ray_fraction of the local vessel radius: a plaque thinner than the blur does not show its own level, and the fat beyond it would put the half level outside the lumen (a ray keeps its own background when that is brighter, when plaque_hu lies within 0.25 of the contrast below the lumen level, or when the ray starts below the new half level)"),
       float_param("plaque_ray_fraction", 0.7, 0, 1, "", "local half edge: a ray whose half edge lies inside this share of the local vessel radius crosses plaque, and its background is plaque_hu (0: every ray's background is its own lowest point)"),
-      bool_param("lumen_centred_sections", true, "the PSF pass cuts each section through the first pass's lumen centroid (the offsets smoothed along the arc over 1 mm; a centroid or a moved point outside the lumen is not used), its normal the chord of the moved points over tangent_mm: a centreline that reaches a vessel from its wall, as a root does through an ostium's funnel, tilts the sections it cuts there, and a tilted section through a short stenosis holds its wider parts"),
+      bool_param("lumen_centred_sections", true, "the PSF pass cuts its sections through the centreline's points moved by the first pass's lumen-centroid offsets (their Gaussian mean over 1 mm of arc; a centroid beyond r_local or outside the lumen not used; a point whose move would leave the lumen stays), each normal the chord of the moved points tangent_mm before and after: a centreline that reaches a vessel from its wall, as a root does through an ostium's funnel, tilts the sections it cuts there, and a tilted section through a short stenosis holds its wider parts"),
       bool_param("junction_corners", true, "a branch that turns at a junction from one vessel into another (of the three arms there its own two are not the most nearly opposite pair: a tree traced from a distal root) and bends there by at least 30 degrees is not measured within 2 mm of the junction where its rays reach the other vessels (with mask_neighbours only): its sections cut the corner's walls and read narrow"),
       bool_param("calcium_recentre", true, "a cross-section holding calcium casts its rays from the lumen's own centre (the sample deepest inside the blood-level band), not from the centreline point"),
       float_param("bright_factor", 0.1, 0.02, 2, "", "smoothed samples above lumen + factor (lumen - background) are calcium blooming or another bright structure, not lumen"),
@@ -224,6 +224,8 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
   LumenProfileResult r;
   r.map = ct.like<float>(0.f);
   r.model = estimate_intensity_model(ct, p.intensity);
+  // A coronary's centre stands this far above its surroundings (min_contrast_fraction).
+  const double min_contrast_hu = p.min_contrast_fraction * (r.model.lumen_hu - r.model.tissue_hu);
   if (!r.model.lumen_found) {
     r.notes.push_back(r.model.note);
     return r;
@@ -290,11 +292,15 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
   // The along-arc blur to undo: declared, or the scan's own from its edges.
   r.psf_sigma_mm = p.lesions.psf_sigma_mm >= 0
                        ? p.lesions.psf_sigma_mm
-                       : psf_sigma_from_sections(sections, p.min_contrast_fraction * (r.model.lumen_hu - r.model.tissue_hu));
+                       : psf_sigma_from_sections(sections, min_contrast_hu);
   tbb::parallel_for(size_t{0}, nb, [&](size_t b) {
     const Branch& br = r.tree.branches[b];
-    remeasure_sections(ct, p.lumen_centred_sections ? lumen_centred_branch(ct, br, sections[b], p.centrelines.tangent_mm) : br,
-                       p.cross_section, r.psf_sigma_mm, neighbours[b], sections[b]);
+    if (p.lumen_centred_sections && r.psf_sigma_mm > 0) {
+      const Branch cut = lumen_centred_branch(ct, br, sections[b], p.centrelines.tangent_mm);
+      remeasure_sections(ct, br, p.cross_section, r.psf_sigma_mm, neighbours[b], sections[b], &cut);
+    } else {
+      remeasure_sections(ct, br, p.cross_section, r.psf_sigma_mm, neighbours[b], sections[b]);
+    }
   });
   // With the neighbours' lumens masked, the junction is where they are: the sections
   // whose rays reach one, and the blur beside them.
@@ -333,9 +339,9 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
                                    at_wide(br.points.back());
     }
   }
-  drop_low_contrast(r, p.min_contrast_fraction);
+  drop_low_contrast(r, min_contrast_hu);
   for (size_t b = 0; b < r.tree.branches.size(); ++b)
-    trim_tissue_ends(r.tree.branches[b], r.profiles[b], p.min_contrast_fraction * (r.model.lumen_hu - r.model.tissue_hu));
+    trim_tissue_ends(r.tree.branches[b], r.profiles[b], min_contrast_hu);
   for (size_t b = 0; b < r.tree.branches.size(); ++b) {
     for (Lesion& l : find_lesions(r.tree.branches[b], r.profiles[b], p.lesions)) {
       l.id = static_cast<int>(r.lesions.size()) + 1;
