@@ -10,49 +10,42 @@ that region holds truth (`<name>.truth.mha`: a stenosis), touches the 8 mm windo
 or is wider than 6 mm (a junction or a wide structure). The ratio d / d_mask, per dataset
 and per mask diameter, is the detector's calibration on healthy vessels.
 
-Usage:
+Usage (the project's Python module, `import stenomap`, from build/python):
   stenomap phantom test9 -o ph --seed 3
   for f in ph/test9_0?.mha; do stenomap lesions $f -o ph/lesions/$(basename $f .mha).json; done
-  python3 scripts/healthy_diameters.py ph ph/lesions
+  PYTHONPATH=build/python python3 scripts/healthy_diameters.py ph ph/lesions
 """
 import argparse
 import csv
 import glob
 import os
 import sys
-import zlib
 
 import numpy as np
 from scipy.ndimage import label, map_coordinates
 
-ELEMENT_TYPES = {"MET_UCHAR": np.uint8, "MET_CHAR": np.int8, "MET_USHORT": np.uint16, "MET_SHORT": np.int16,
-                 "MET_INT": np.int32, "MET_FLOAT": np.float32}
+try:
+    import stenomap
+except ImportError:
+    sys.exit("cannot import stenomap: build the project (make build) and set PYTHONPATH=build/python")
 
 
-def read_mha(path):
-    """A MetaImage (.mha, LOCAL data, raw or zlib) as (array[z, y, x], spacing, origin); axis-aligned only."""
-    data = open(path, "rb").read()
-    header, pos = {}, 0
-    while True:
-        end = data.index(b"\n", pos)
-        key, value = (x.strip() for x in data[pos:end].decode().split("=", 1))
-        header[key], pos = value, end + 1
-        if key == "ElementDataFile":
-            break
-    if header["ElementDataFile"] != "LOCAL":
-        sys.exit(f"{path}: ElementDataFile must be LOCAL")
-    if [float(x) for x in header.get("TransformMatrix", "1 0 0 0 1 0 0 0 1").split()] != [1, 0, 0, 0, 1, 0, 0, 0, 1]:
-        sys.exit(f"{path}: only axis-aligned images (TransformMatrix identity)")
-    raw = data[pos:]
-    if header.get("CompressedData") == "True":
-        raw = zlib.decompress(raw)
-    dims = [int(x) for x in header["DimSize"].split()]
-    array = np.frombuffer(raw, dtype=ELEMENT_TYPES[header["ElementType"]]).reshape(dims[::-1])
-    return array, np.array([float(x) for x in header["ElementSpacing"].split()]), np.array(
-        [float(x) for x in header["Offset"].split()])
+class Grid:
+    """An image's voxels (z, y, x) and the map from patient-frame points to their indices."""
+
+    def __init__(self, path):
+        image = stenomap.read(path)
+        self.array = np.asarray(image.array)
+        self.spacing, self.origin = np.asarray(image.spacing), np.asarray(image.origin)
+        self.inverse_direction = np.linalg.inv(np.asarray(image.direction))
+
+    def index(self, points):
+        """Points (..., 3) in mm -> their (z, y, x) voxel indices, (3, N) for map_coordinates."""
+        xyz = (points.reshape(-1, 3) - self.origin) @ self.inverse_direction.T / self.spacing
+        return xyz[:, ::-1].T
 
 
-def mask_diameter(mask, truth, spacing, origin, point, tangent, half=4.0, step=0.05):
+def mask_diameter(mask, truth, point, tangent, half=4.0, step=0.05):
     """The mask's equivalent diameter in the plane through `point` normal to `tangent`; None when skipped."""
     a = np.cross(tangent, [1.0, 0.0, 0.0])
     if np.linalg.norm(a) < 0.3:
@@ -62,9 +55,9 @@ def mask_diameter(mask, truth, spacing, origin, point, tangent, half=4.0, step=0
     g = np.arange(-half, half + 1e-9, step)
     u, v = np.meshgrid(g, g)
     q = point[None, None, :] + u[..., None] * a + v[..., None] * b
-    index = ((q - origin) / spacing)[..., ::-1].reshape(-1, 3).T  # z, y, x
-    inside = map_coordinates(mask, index, order=0, mode="constant").reshape(u.shape) > 0
-    lesion = map_coordinates(truth, index, order=0, mode="constant").reshape(u.shape) > 0
+    index = mask.index(q)
+    inside = map_coordinates(mask.array, index, order=0, mode="constant").reshape(u.shape) > 0
+    lesion = map_coordinates(truth.array, index, order=0, mode="constant").reshape(u.shape) > 0
     regions, _ = label(inside)
     centre = regions[len(g) // 2, len(g) // 2]
     if centre == 0:
@@ -77,9 +70,7 @@ def mask_diameter(mask, truth, spacing, origin, point, tangent, half=4.0, step=0
 
 
 def dataset_ratios(phantoms, lesions, name):
-    mask, spacing, origin = read_mha(f"{phantoms}/{name}.vessel.mha")
-    truth = read_mha(f"{phantoms}/{name}.truth.mha")[0]
-    mask = (mask > 0).astype(np.uint8)
+    mask, truth = Grid(f"{phantoms}/{name}.vessel.mha"), Grid(f"{phantoms}/{name}.truth.mha")
     branches = {}
     for row in csv.DictReader(open(f"{lesions}/{name}.centrelines.csv")):
         branches.setdefault(row["branch"], []).append(row)
@@ -94,7 +85,7 @@ def dataset_ratios(phantoms, lesions, name):
             if not np.isfinite(d) or d <= 0:
                 continue
             t = p[i + 4] - p[i - 4]
-            dm = mask_diameter(mask, truth, spacing, origin, p[i], t / np.linalg.norm(t))
+            dm = mask_diameter(mask, truth, p[i], t / np.linalg.norm(t))
             if dm:
                 out.append((dm, d / dm))
     return np.array(out).reshape(-1, 2)

@@ -16,20 +16,6 @@
 
 namespace stenomap {
 
-void chord_tangents(std::vector<CentrelinePoint>& points, double tangent_half_mm) {
-  const size_t n = points.size();
-  if (n == 0) return;
-  const double step = n > 1 ? (points.back().arc_mm - points.front().arc_mm) / static_cast<double>(n - 1) : 1.0;
-  const size_t w = std::max<size_t>(1, static_cast<size_t>(std::lround(std::max(0.0, tangent_half_mm) / std::max(step, 1e-9))));
-  for (size_t k = 0; k < n; ++k) {
-    const auto& a = points[k < w ? 0 : k - w].position_mm;
-    const auto& b = points[std::min(n - 1, k + w)].position_mm;
-    std::array<double, 3> t{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-    const double l = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
-    points[k].tangent = l > 0 ? std::array<double, 3>{t[0] / l, t[1] / l, t[2] / l} : std::array<double, 3>{0, 0, 1};
-  }
-}
-
 namespace {
 
 using Vec = std::array<double, 3>;
@@ -409,6 +395,18 @@ std::vector<Vec> draw_bridge(Volume<uint8_t>& mask, const std::vector<std::array
 }
 
 }  // namespace
+
+void chord_tangents(std::vector<CentrelinePoint>& points, double tangent_half_mm) {
+  const size_t n = points.size();
+  if (n == 0) return;
+  const double step = n > 1 ? (points.back().arc_mm - points.front().arc_mm) / static_cast<double>(n - 1) : 1.0;
+  const size_t w = std::max<size_t>(1, static_cast<size_t>(std::lround(std::max(0.0, tangent_half_mm) / std::max(step, 1e-9))));
+  for (size_t k = 0; k < n; ++k) {
+    const Vec t = sub(points[std::min(n - 1, k + w)].position_mm, points[k < w ? 0 : k - w].position_mm);
+    const double l = norm(t);
+    points[k].tangent = l > 0 ? Vec{t[0] / l, t[1] / l, t[2] / l} : Vec{0, 0, 1};
+  }
+}
 
 CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen_in, const Volume<float>& to_wide,
                                    const CentrelineParams& p, const Volume<float>* ct) {

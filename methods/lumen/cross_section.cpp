@@ -634,15 +634,15 @@ void remeasure_sections(const Volume<float>& ct, const Branch& branch, const Cro
     if (!cs.holds_calcium) {
       if (!p.local_half_edge) continue;
       // The same rays, each ending at its local half level, the PSF's tail added.
-      CrossSection again = cs;
-      again.calcium_mm2 = 0;  // summed by measure_rays
-      measure_rays(on_ct, on_ct, true, cp, r, p, nearby_lumen(cp, r, p, neighbours), again, psf_sigma_mm);
-      if (again.holds_calcium && cut) {  // the moved cut meets calcium the first pass did not: not deblurred, so not used
-        again = cs;
-        again.calcium_mm2 = 0;
-        const CentrelinePoint& own = branch.points[k];
-        measure_rays(on_ct, on_ct, true, own, r, p, nearby_lumen(own, r, p, neighbours), again, psf_sigma_mm);
-      }
+      auto half_edge_at = [&](const CentrelinePoint& x) {
+        CrossSection again = cs;
+        again.calcium_mm2 = 0;  // summed by measure_rays
+        measure_rays(on_ct, on_ct, true, x, r, p, nearby_lumen(x, r, p, neighbours), again, psf_sigma_mm);
+        return again;
+      };
+      CrossSection again = half_edge_at(cp);
+      // A moved cut that meets calcium the first pass did not: not deblurred, so not used.
+      if (again.holds_calcium && cut) again = half_edge_at(branch.points[k]);
       cs = again;
       continue;
     }

@@ -295,12 +295,9 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
                        : psf_sigma_from_sections(sections, min_contrast_hu);
   tbb::parallel_for(size_t{0}, nb, [&](size_t b) {
     const Branch& br = r.tree.branches[b];
-    if (p.lumen_centred_sections && r.psf_sigma_mm > 0) {
-      const Branch cut = lumen_centred_branch(ct, br, sections[b], p.centrelines.tangent_mm);
-      remeasure_sections(ct, br, p.cross_section, r.psf_sigma_mm, neighbours[b], sections[b], &cut);
-    } else {
-      remeasure_sections(ct, br, p.cross_section, r.psf_sigma_mm, neighbours[b], sections[b]);
-    }
+    const bool centred = p.lumen_centred_sections && r.psf_sigma_mm > 0;  // no PSF pass without a PSF
+    const Branch cut = centred ? lumen_centred_branch(ct, br, sections[b], p.centrelines.tangent_mm) : Branch{};
+    remeasure_sections(ct, br, p.cross_section, r.psf_sigma_mm, neighbours[b], sections[b], centred ? &cut : nullptr);
   });
   // With the neighbours' lumens masked, the junction is where they are: the sections
   // whose rays reach one, and the blur beside them.
