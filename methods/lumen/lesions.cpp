@@ -134,7 +134,7 @@ double psf_sigma_from_sections(const std::vector<std::vector<CrossSection>>& sec
   for (const auto& branch : sections)
     for (const CrossSection& cs : branch)
       if (cs.edge_width_mm > 0 && cs.centre_hu - cs.background_hu >= min_contrast_hu) w.push_back(cs.edge_width_mm);
-  if (w.size() < 20) return 0.0;
+  if (w.size() < kMinPsfSections) return 0.0;
   std::nth_element(w.begin(), w.begin() + w.size() / 2, w.end());
   return psf_sigma_from_edge_width(w[w.size() / 2]);
 }

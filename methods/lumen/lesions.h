@@ -85,8 +85,11 @@ std::vector<uint8_t> junction_zone(const Branch& b, const std::vector<CrossSecti
 BranchProfile branch_profile(const Branch& b, std::vector<CrossSection> sections, double excluded_start_mm,
                              const std::vector<uint8_t>& junction, const LesionParams& p, double psf_sigma_mm);
 
+// Fewest coronary sections with an edge from which the scan's PSF is read.
+constexpr size_t kMinPsfSections = 20;
+
 // The scan's PSF sigma from the 75 %-25 % edge widths of its cross-sections (their
-// median; 0 when fewer than 20 sections have one). Only sections whose centre stands at
+// median; 0 when fewer than kMinPsfSections sections have one). Only sections whose centre stands at
 // least `min_contrast_hu` above their background count: the tree holds the noise's
 // fragments in tissue too (dropped later as not coronaries), and their "edges" are the
 // noise's own, a fraction of the PSF's width.

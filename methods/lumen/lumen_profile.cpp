@@ -293,6 +293,11 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
   r.psf_sigma_mm = p.lesions.psf_sigma_mm >= 0
                        ? p.lesions.psf_sigma_mm
                        : psf_sigma_from_sections(sections, min_contrast_hu);
+  if (p.lesions.psf_sigma_mm < 0 && r.psf_sigma_mm == 0)
+    r.notes.push_back(fmt::format(
+        "the scan's PSF was not estimated (fewer than {} coronary sections with an edge): the along-arc deblur and "
+        "the PSF pass are off; declare it with --set psf_sigma_mm=SIGMA (mm)",
+        kMinPsfSections));
   tbb::parallel_for(size_t{0}, nb, [&](size_t b) {
     const Branch& br = r.tree.branches[b];
     const bool centred = p.lumen_centred_sections && r.psf_sigma_mm > 0;  // no PSF pass without a PSF

@@ -217,6 +217,28 @@ TEST_CASE("no vessel: an empty lesion list and a note, not an error", "[lumen][b
   CHECK(lesions_document(r)["lesions"].empty());
 }
 
+TEST_CASE("a scan too small to read its PSF from gets a note naming the parameter; a declared PSF needs none",
+          "[lumen][bad-input]") {
+  // One 5 mm tube: its ~24 sections, less those near its ends, are fewer than the PSF needs.
+  const PhantomDataset d = generate_phantoms("three_stenoses", 1,
+                                             {"length_mm=5", "stenosis_length_mm=1", "diameter_mm=1.5",
+                                              "background_hu=-100", "obstructions=0.5"})
+                               .front();
+  const LumenProfileResult r = detect_lesions(d.image, defaults());
+  REQUIRE(r.tree.branches.size() == 1);
+  CHECK(r.psf_sigma_mm == 0);
+  REQUIRE(r.notes.size() == 1);
+  CHECK_THAT(r.notes[0], Catch::Contains("PSF") && Catch::Contains("psf_sigma_mm"));
+  const LumenProfileResult declared = detect_lesions(d.image, defaults({"psf_sigma_mm=0.4"}));
+  CHECK(declared.psf_sigma_mm == Approx(0.4));
+  CHECK(declared.notes.empty());
+  // The three 30 mm tubes have edges enough.
+  const PhantomDataset three = generate_phantoms("three_stenoses", 1, {"background_hu=-100"}).front();
+  const LumenProfileResult full = detect_lesions(three.image, defaults());
+  CHECK(full.psf_sigma_mm > 0.3);
+  CHECK(full.notes.empty());
+}
+
 TEST_CASE("NaN voxels are a clean error; a volume not in HU gets a warning naming the fix", "[lumen][bad-input]") {
   const PhantomDataset d = generate_phantoms("three_stenoses", 1, {"length_mm=20", "background_hu=-100"}).front();
   Volume<float> bad = d.image.clone();
