@@ -61,8 +61,8 @@ CoronaryMask coronary_mask(const Volume<float>& ct, const IntensityModel& model,
     m.to_wide_mm = distance_to_mask_mm(core);
     for (size_t i = 0; i < core.voxels(); ++i) {
       float& d = m.to_wide_mm[i];
-      if (d <= max_radius + 1.0) m.lumen[i] = 0;  // part of a wide structure
-      d = std::max(0.f, d - static_cast<float>(max_radius + 1.0));
+      if (d <= max_radius + kWideMarginMm) m.lumen[i] = 0;  // part of a wide structure
+      d -= static_cast<float>(max_radius + kWideMarginMm);
     }
   }
   const auto& s = ct.geometry().spacing;

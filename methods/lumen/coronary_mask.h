@@ -17,6 +17,9 @@
 
 namespace stenomap {
 
+// The wide structures' margin beyond their cores' reach (their blurred wall's crust).
+inline constexpr double kWideMarginMm = 1.0;
+
 struct CoronaryMaskParams {
   double max_diameter_mm = 0, min_component_mm3 = 0, smooth_mm = 0;
   ComputeBackend backend = ComputeBackend::Cpu;  // where the smoothing before the threshold runs
@@ -24,8 +27,9 @@ struct CoronaryMaskParams {
 
 struct CoronaryMask {
   Volume<uint8_t> lumen;   // 1 = coronary lumen candidate
-  // Distance (mm) to the wide structures, max(0, distance to a core - max_diameter_mm / 2
-  // - 1 mm): 0 on and in them; empty when there is none.
+  // Signed distance (mm) to the wide structures: distance to a core - max_diameter_mm / 2
+  // - kWideMarginMm, so <= 0 on and in them (in (-kWideMarginMm, 0] in their margin, at
+  // most -kWideMarginMm within their cores' reach); empty when there is none.
   Volume<float> to_wide_mm;
 };
 

@@ -9,6 +9,7 @@
 #include "framework/registry/registry.h"
 #include "framework/util/error.h"
 #include "methods/lumen/lumen_centring.h"
+#include "methods/lumen/ostium_extension.h"
 #include "methods/measures/measure.h"
 
 namespace stenomap {
@@ -148,6 +149,7 @@ LumenProfileParams LumenProfileParams::from(const ParamSet& s) {
                s.get_float("psf_sigma_mm"),        static_cast<int>(s.get_int("deblur_iterations"))};
   p.junction_corners = s.get_bool("junction_corners");
   p.lumen_centred_sections = s.get_bool("lumen_centred_sections");
+  p.root_to_ostium = s.get_bool("root_to_ostium");
   p.min_contrast_fraction = s.get_float("min_contrast_fraction");
   p.side_bridge_fraction = s.get_float("side_bridge_fraction");
   p.side_bridge_gap_fraction = s.get_float("side_bridge_gap_fraction");
@@ -196,6 +198,7 @@ ParamSchema lumen_profile_params() {
       bool_param("local_half_edge", true, "once the scan's PSF is known, the sections without calcium are measured again: a ray that ends at an edge and starts above the half level between blood and its own background ends where it first falls below it, and the tail of a disc blurred by the PSF is added beyond (else at the background's lowest point within edge_margin_mm, which lies in the fat beyond a plaque thinner than that, and the plaque between counts in part as lumen)"),
       float_param("plaque_hu", 50, -200, 300, "HU", "non-calcified plaque's level (a prior: fibro-fatty plaque is reported at roughly 30-130 HU), the background of a ray that ends inside plaque_ray_fraction of the local vessel radius: a plaque thinner than the blur does not show its own level, and the fat beyond it would put the half level outside the lumen (a ray keeps its own background when that is brighter, when plaque_hu lies within 0.25 of the contrast below the lumen level, or when the ray starts below the new half level)"),
       float_param("plaque_ray_fraction", 0.7, 0, 1, "", "local half edge: a ray whose half edge lies inside this share of the local vessel radius crosses plaque, and its background is plaque_hu (0: every ray's background is its own lowest point)"),
+      bool_param("root_to_ostium", true, "a tree rooted by a wide structure is followed back from its root through the wide structures' 1 mm margin, step_mm at a time along the lumen (each point moved at most 0.15 mm towards its cross-section's bright centroid), until it reaches the structure's cores' reach, leaves the lumen, stops coming nearer to it (a vessel beside a chamber) or has gone 6 mm: an LM that leaves the aorta obliquely loses 4-5 mm of its length to the margin, and a lesion there its proximal half"),
       bool_param("lumen_centred_sections", true, "the PSF pass cuts its sections through the centreline's points moved by the first pass's lumen-centroid offsets (their Gaussian mean over 1 mm of arc; a centroid beyond r_local or outside the lumen not used; a point whose move would leave the lumen stays), each normal the chord of the moved points tangent_mm before and after: a centreline that reaches a vessel from its wall, as a root does through an ostium's funnel, tilts the sections it cuts there, and a tilted section through a short stenosis holds its wider parts"),
       bool_param("junction_corners", true, "a branch that turns at a junction from one vessel into another (of the three arms there its own two are not the most nearly opposite pair: a tree traced from a distal root) and bends there by at least 30 degrees is not measured within 2 mm of the junction where its rays reach the other vessels (with mask_neighbours only): its sections cut the corner's walls and read narrow"),
       bool_param("calcium_recentre", true, "a cross-section holding calcium casts its rays from the lumen's own centre (the sample deepest inside the blood-level band), not from the centreline point"),
@@ -237,6 +240,9 @@ LumenProfileResult detect_lesions(const Volume<float>& ct, const LumenProfilePar
   cp.lumen_hu = r.model.lumen_hu;
   cp.side_bridge_gap_min_hu = r.model.tissue_hu + p.side_bridge_gap_fraction * (r.model.lumen_hu - r.model.tissue_hu);
   r.tree = extract_centrelines(mask.lumen, mask.to_wide_mm, cp, &ct);
+  if (p.root_to_ostium)
+    extend_roots_to_ostia(r.tree, ct, mask.to_wide_mm, r.model.threshold_hu, p.centrelines.step_mm,
+                          p.centrelines.tangent_mm);
   keep_seeded(r.tree, p.seeds_mm);
   if (r.tree.branches.empty()) {
     r.notes.push_back("no vessel found: no tubular structure narrower than max_diameter_mm");

@@ -28,6 +28,7 @@ struct LumenProfileParams {
   bool mask_neighbours = true;                 // rays into a parent's or child's lumen are masked
   bool split_junctions = true;                 // a parent's rays: masked only nearer a side branch's centreline than its own axis
   bool junction_corners = true;                // a branch turning through a junction is not measured at its corner
+  bool root_to_ostium = true;                  // anchored roots followed back through the wide margin (ostium_extension.h)
   bool lumen_centred_sections = true;          // the PSF pass cuts its sections about the first pass's lumen centroids
   double map_taper = 0;                        // the map's fall from a lesion's centreline to its wall, of the degree
   // No reference fit within this of a section with masked rays (lesions.h junction_zone;

@@ -1,5 +1,5 @@
 stenomap_test(test_lumen
-  SOURCES test_arc_deconvolution.cpp test_blurred_disc.cpp test_centreline_tree.cpp test_cross_section.cpp test_section_deconvolution.cpp test_volume_deconvolution.cpp test_distance_transform.cpp test_lumen_profile.cpp test_lesions.cpp test_cli_lesions.cpp test_lumen_centring.cpp
+  SOURCES test_arc_deconvolution.cpp test_blurred_disc.cpp test_centreline_tree.cpp test_cross_section.cpp test_section_deconvolution.cpp test_volume_deconvolution.cpp test_distance_transform.cpp test_lumen_profile.cpp test_lesions.cpp test_cli_lesions.cpp test_lumen_centring.cpp test_ostium_extension.cpp
   LIBS stenomap_lumen stenomap_measures stenomap_phantoms stenomap_io stenomap_render)
 
 # Healthy vessels read to the phantom's lumen mask (scripts/healthy_diameters.py, which
