@@ -224,8 +224,11 @@ std::vector<Traced> trace_all(const Volume<uint8_t>& lumen, const Volume<float>&
     int32_t root = -1;
     if (!to_wide.empty()) {
       double best = kAnchorReachMm;
-      for (size_t v = 0; v < c.voxels.size(); ++v)
-        if (to_wide[c.voxels[v]] < best) best = to_wide[c.voxels[v]], root = static_cast<int32_t>(v);
+      for (size_t v = 0; v < c.voxels.size(); ++v) {
+        // Ties at 0 (a bridge drawn through the wide margin) go to the first voxel.
+        const double w = std::max(0.0f, to_wide[c.voxels[v]]);
+        if (w < best) best = w, root = static_cast<int32_t>(v);
+      }
     }
     out[ci].anchored = root >= 0;
     for (size_t i = 0; root < 0 && i < preferred_roots.size(); ++i) {

@@ -86,8 +86,8 @@ struct CentrelineTree {
 // before and after it (one-sided at the ends; the points evenly spaced along the arc).
 void chord_tangents(std::vector<CentrelinePoint>& points, double tangent_half_mm);
 
-// `to_wide_mm` (may be empty): distance to the structures the coronaries leave (aorta),
-// for the roots. `ct` (may be null: no side bridges): the scan in HU.
+// `to_wide_mm` (may be empty): signed distance to the structures the coronaries leave
+// (aorta; coronary_mask.h), for the roots. `ct` (may be null: no side bridges): the scan in HU.
 CentrelineTree extract_centrelines(const Volume<uint8_t>& lumen, const Volume<float>& to_wide_mm,
                                    const CentrelineParams& p, const Volume<float>* ct = nullptr);
 

@@ -7,15 +7,17 @@
 
 #include "framework/volume/interpolate.h"
 #include "methods/lumen/coronary_mask.h"
+#include "methods/lumen/cross_section.h"
 
 namespace stenomap {
 namespace {
 
 using Vec = std::array<double, 3>;
 
-constexpr double kMaxShiftMm = 0.15;     // per step, towards the section's bright centroid
-constexpr double kDirectionArmMm = 2.0;  // the root's direction: its chord over this
+constexpr double kMaxShift = 0.6;        // per step, towards the section's bright centroid: this share of the step
+constexpr double kDirectionArmMm = 2.0;  // the root's direction: its chord over this; a child within it makes the root a junction
 constexpr double kMinApproach = 0.1;     // each step nearer to the wide structure by this share of it
+constexpr double kCoreShare = 0.5;       // the centroid's disc: this share of the vessel's radius
 constexpr double kTurn = 0.3;            // the direction's running mean: this share of the last step
 constexpr double kSampleMm = 0.1;        // the cross-section's sampling step
 
@@ -69,7 +71,9 @@ std::vector<Vec> path_to_ostium(const Branch& br, const Volume<float>& ct, const
   size_t k = 1;
   while (k + 1 < br.points.size() && br.points[k].arc_mm < kDirectionArmMm) ++k;
   Vec d = unit(sub(root.position_mm, br.points[k].position_mm));
-  const double r = 1.5 * std::max(0.5, root.radius_mm);
+  // The lumen's core: half the vessel's radius by its root (the root's own radius is the
+  // depth of its cut face), away from the wall where the aorta enters the disc.
+  const double r = kCoreShare * local_radii(br).front();
   std::vector<Vec> path;
   Vec x = root.position_mm;
   double wide = *root_wide;
@@ -78,9 +82,9 @@ std::vector<Vec> path_to_ostium(const Branch& br, const Volume<float>& ct, const
     const auto c = bright_centroid(ct, y, d, r, threshold_hu);
     if (!c) break;
     Vec shift = sub(*c, y);
-    const double n = norm(shift);
-    if (n > kMaxShiftMm) shift = {shift[0] * kMaxShiftMm / n, shift[1] * kMaxShiftMm / n, shift[2] * kMaxShiftMm / n};
-    y = add(y, shift);
+    const double n = norm(shift), most = kMaxShift * step_mm;
+    if (n > most) shift = {shift[0] * most / n, shift[1] * most / n, shift[2] * most / n};
+    y = add(x, unit(sub(add(y, shift), x)), step_mm);  // a step of step_mm, turned towards the centroid
     const auto wy = value_at(to_wide_mm, y);
     const auto hu = value_at(ct, y);
     if (!wy || !hu || *wy <= -kWideMarginMm || *hu < threshold_hu || *wy > wide - kMinApproach * step_mm) break;
@@ -101,17 +105,22 @@ std::vector<size_t> extend_roots_to_ostia(CentrelineTree& tree, const Volume<flo
   for (size_t b = 0; b < tree.branches.size(); ++b) {
     Branch& br = tree.branches[b];
     if (br.parent >= 0 || br.points.size() < 2) continue;
-    // A root that is a junction (a child leaves at its first point) is not a vessel's end.
+    // A root that is a junction (a child leaves within kDirectionArmMm of it) is not a
+    // vessel's end.
     bool junction = false;
-    for (const Branch& child : tree.branches) junction |= child.parent == static_cast<int>(b) && child.parent_point <= 0;
+    for (const Branch& child : tree.branches)
+      junction |= child.parent == static_cast<int>(b) && child.parent_point >= 0 &&
+                  static_cast<size_t>(child.parent_point) < br.points.size() &&
+                  br.points[static_cast<size_t>(child.parent_point)].arc_mm <= kDirectionArmMm;
     if (junction) continue;
     const std::vector<Vec> path = path_to_ostium(br, ct, to_wide_mm, threshold_hu, step_mm);
     if (path.empty()) continue;
     const size_t n = path.size();
     std::vector<CentrelinePoint> points(n);
+    const double r = local_radii(br).front();
     for (size_t q = 0; q < n; ++q) {
       points[q].position_mm = path[n - 1 - q];
-      points[q].radius_mm = br.points.front().radius_mm;
+      points[q].radius_mm = r;  // outside the mask: the vessel's radius by the root
     }
     points.insert(points.end(), br.points.begin(), br.points.end());
     points[0].arc_mm = 0;

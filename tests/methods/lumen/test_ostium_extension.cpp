@@ -10,7 +10,11 @@
 
 #include "framework/registry/registry.h"
 #include "framework/volume/gaussian_blur.h"
+#include "framework/volume/interpolate.h"
+#include "methods/lumen/coronary_mask.h"
+#include "methods/lumen/intensity_model.h"
 #include "methods/lumen/lumen_profile.h"
+#include "methods/lumen/ostium_extension.h"
 
 using namespace stenomap;
 
@@ -103,7 +107,7 @@ TEST_CASE("an LM that leaves the aorta obliquely: its root is followed back alon
   const double start_off = along_lm(b_off->points.front().position_mm, s);
   CAPTURE(ostium, start_on, start_off, b_on->length_mm(), b_off->length_mm());
   // Without it the tree starts beyond the ostium by the margin, taken obliquely (when
-  // written: 1.40 mm); with it within 0.6 mm of the ostium (0.30 mm), not inside the aorta.
+  // written: 1.40 mm); with it within 0.6 mm of the ostium (0.45 mm), not inside the aorta.
   CHECK(start_off > ostium + 1.0);
   CHECK(start_on < ostium + 0.6);
   CHECK(start_on < start_off - 0.8);
@@ -136,4 +140,65 @@ TEST_CASE("a vessel beside the aorta, not leaving it, is not extended", "[lumen]
   REQUIRE(b_off != nullptr);
   CHECK(b_on->points.size() == b_off->points.size());
   CHECK(b_on->length_mm() == Approx(b_off->length_mm()));
+}
+
+namespace {
+
+// A branch along the segment p + t u, t in [t0, t1], every 0.25 mm; the first point's
+// radius that of a root's cut face, the others r.
+Branch straight_branch(const Vec& p, const Vec& u, double t0, double t1, double r) {
+  Branch b;
+  for (double t = t0; t <= t1 + 1e-9; t += 0.25) {
+    CentrelinePoint c;
+    c.position_mm = {p[0] + t * u[0], p[1] + t * u[1], p[2] + t * u[2]};
+    c.tangent = u;
+    c.radius_mm = b.points.empty() ? 0.4 : r;
+    c.arc_mm = t - t0;
+    b.points.push_back(c);
+  }
+  return b;
+}
+
+}  // namespace
+
+TEST_CASE("extend_roots_to_ostia: children follow their parent's points; a junction or a vessel beside the aorta is not extended",
+          "[lumen][ostium]") {
+  const Scene s = aorta_scene();
+  const LumenProfileParams p = params();
+  const IntensityModel model = estimate_intensity_model(s.ct, p.intensity);
+  const CoronaryMask mask = coronary_mask(s.ct, model, p.mask);
+  REQUIRE(!mask.to_wide_mm.empty());
+  // Signed: negative in the aorta's margin and beyond, within the cores' reach at most -1 mm.
+  CHECK(sample_linear(mask.to_wide_mm, {0, 0, 0}) < -kWideMarginMm);
+  CHECK(sample_linear(mask.to_wide_mm, {8.5, 0, 0}) <= 0);
+  // The LM from 3.1 mm beyond the ostium (t 7, where the mask's margin ends 0.75 mm
+  // behind it), with a side branch at its point 20 (5 mm along).
+  auto lm_tree = [&](int child_at) {
+    CentrelineTree tree;
+    tree.branches.push_back(straight_branch(s.lm_start, s.lm_dir, 7.0, 15.0, s.lm_r));
+    Branch child = straight_branch(tree.branches[0].points[static_cast<size_t>(child_at)].position_mm, {0, 0, 1}, 0, 4, 1.0);
+    child.id = 1, child.parent = 0, child.parent_point = child_at;
+    tree.branches.push_back(child);
+    return tree;
+  };
+  CentrelineTree tree = lm_tree(20);
+  const Vec at20 = tree.branches[0].points[20].position_mm;
+  const auto added = extend_roots_to_ostia(tree, s.ct, mask.to_wide_mm, model.threshold_hu, 0.25, 3.0);
+  REQUIRE(added.size() == 2);
+  CAPTURE(added[0]);
+  CHECK(added[0] >= 4);  // at least 1 mm back towards the ostium
+  CHECK(added[1] == 0);  // not a root
+  const Branch& lm = tree.branches[0];
+  CHECK(tree.branches[1].parent_point == 20 + static_cast<int>(added[0]));
+  CHECK(norm(sub(lm.points[static_cast<size_t>(tree.branches[1].parent_point)].position_mm, at20)) < 1e-9);
+  CHECK(along_lm(lm.points.front().position_mm, s) < 7.0 - 0.9);
+  CHECK(sample_linear(mask.to_wide_mm, lm.points.front().position_mm) > -kWideMarginMm);  // not in the aorta's reach
+  for (size_t k = 1; k < lm.points.size(); ++k) CHECK(lm.points[k].arc_mm - lm.points[k - 1].arc_mm == Approx(0.25).margin(0.01));
+  // A child leaving 0.75 mm from the root: the root is a junction.
+  CentrelineTree junction = lm_tree(3);
+  CHECK(extend_roots_to_ostia(junction, s.ct, mask.to_wide_mm, model.threshold_hu, 0.25, 3.0)[0] == 0);
+  // The tube beside the aorta, rooted halfway along it: every step keeps its distance.
+  CentrelineTree beside;
+  beside.branches.push_back(straight_branch({s.side[0], s.side[1], 0}, {0, 0, 1}, 0, 6, s.side_r));
+  CHECK(extend_roots_to_ostia(beside, s.ct, mask.to_wide_mm, model.threshold_hu, 0.25, 3.0)[0] == 0);
 }
