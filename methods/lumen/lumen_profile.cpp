@@ -53,7 +53,10 @@ void keep_seeded(CentrelineTree& tree, const std::vector<Vec>& seeds) {
 // The degree over each lesion's lumen and wall: voxels within d_ref / 2 + 0.5 mm of its
 // centreline points, tapering by `taper` of the degree from the centreline to that
 // radius, so that a lesion's peak (the voxel a segment scorer assigns it by) lies on its
-// centreline at its most severe point, not at the rim of a plateau.
+// centreline at its most severe point, not at the rim of a plateau. The voxel nearest to
+// each centreline point holds the point's degree itself: the nearest voxel's centre lies
+// up to half a voxel's diagonal off the point, and tapered there a lesion listed at
+// T_constrict (degree >= T) would hold no voxel above T for the scorers and the renderer.
 void paint_lesion(Volume<float>& map, const Branch& b, const BranchProfile& pr, const Lesion& l, double taper) {
   const auto& g = map.geometry();
   for (size_t k = l.first; k <= l.last; ++k) {
@@ -74,6 +77,10 @@ void paint_lesion(Volume<float>& map, const Branch& b, const BranchProfile& pr, 
           float& m = map(x, y, z);
           m = std::max(m, static_cast<float>(degree * (1.0 - taper * std::sqrt(d2) / r)));
         }
+    std::array<int64_t, 3> nearest{};
+    for (int a = 0; a < 3; ++a) nearest[a] = std::clamp<int64_t>(std::llround(c[a]), 0, g.size[a] - 1);
+    float& m = map(nearest[0], nearest[1], nearest[2]);
+    m = std::max(m, static_cast<float>(degree));
   }
 }
 

@@ -133,6 +133,26 @@ TEST_CASE("the map's peak voxel lies on the lesion's centreline, at its degree",
   CHECK(d.truth[at] > 0);
 }
 
+TEST_CASE("every lesion's map holds its degree itself: a lesion listed at T_constrict is above it for the scorers", "[lumen]") {
+  // The map tapers from the centreline, and no voxel's centre lies on it: the voxel
+  // nearest each centreline point holds the point's degree (before: 0.993-1.000 of it on
+  // calcified_lm8, so a lesion of 45.2 % held no voxel above 0.45).
+  const PhantomDataset d = generate_phantoms("three_stenoses", 1, {"length_mm=40", "background_hu=-100"}).front();
+  const LumenProfileResult r = detect_lesions(d.image, defaults());
+  REQUIRE(r.lesions.size() >= 2);
+  const auto& g = r.map.geometry();
+  for (const Lesion& l : r.lesions) {
+    const auto c = g.to_index(l.centre_mm);
+    float peak = 0;
+    for (int64_t z = std::max<int64_t>(0, std::llround(c[2]) - 6); z <= std::min<int64_t>(g.size[2] - 1, std::llround(c[2]) + 6); ++z)
+      for (int64_t y = std::max<int64_t>(0, std::llround(c[1]) - 6); y <= std::min<int64_t>(g.size[1] - 1, std::llround(c[1]) + 6); ++y)
+        for (int64_t x = std::max<int64_t>(0, std::llround(c[0]) - 6); x <= std::min<int64_t>(g.size[0] - 1, std::llround(c[0]) + 6); ++x)
+          peak = std::max(peak, r.map(x, y, z));
+    CAPTURE(l.degree, peak);
+    CHECK(peak == Approx(l.degree).epsilon(1e-6));
+  }
+}
+
 TEST_CASE("in the straightened CPR the narrowest row lies within 1 mm of the stenosis's arc", "[lumen][cpr]") {
   const PhantomDataset d = generate_phantoms("three_stenoses", 1, {"length_mm=40", "background_hu=-100"}).front();
   const LumenProfileResult r = detect_lesions(d.image, defaults());
