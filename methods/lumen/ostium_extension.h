@@ -8,18 +8,18 @@
 // start inside an ostial lesion (docs/lumen-profile.md, "Known limits", ostial lesions).
 // From the first point of a tree rooted within kAnchorReachMm of a wide structure, the
 // centreline is followed back step_mm at a time: each step continues the root's
-// direction (its chord over the first kDirectionArmMm, then a running mean of the steps),
+// direction (its chord over the first 2 mm, then a running mean of the steps),
 // turned by at most 0.6 of a step towards the centroid of the bright samples in the
 // cross-section it reaches (CT >= threshold_hu within half the vessel's radius by the
 // root, r_local of cross_section.h: the lumen's core, away from the wall where the aorta
 // enters the disc; the root's own radius is the depth of its cut face). The new points
-// take that vessel radius. A root where a child leaves within kDirectionArmMm (a
-// junction) is not extended. It stops
+// take that vessel radius. A root where a child leaves within 2 mm (a junction) is not
+// extended. It stops
 //   - within the wide structure's cores' reach (to_wide_mm <= -kWideMarginMm): the
 //     structure itself;
 //   - where the point's CT falls below threshold_hu, or no bright sample lies near it;
-//   - where a step comes nearer to the wide structure by less than kMinApproach of a
-//     step (a vessel that runs beside a chamber rather than leaving it);
+//   - where a step comes nearer to the wide structure by less than a tenth of a step
+//     (a vessel that runs beside a chamber rather than leaving it);
 //   - after kMaxExtensionMm of arc.
 #include <cstddef>
 #include <vector>
